@@ -1,0 +1,4 @@
+"""dualarm: an executable companion to Yao, Gao, Chan and Cheng (1992),
+"VSC coordinated control of two manipulator arms in the presence of environmental constraints"."""
+
+__version__ = "0.1.0"
