@@ -2,3 +2,7 @@
 "VSC coordinated control of two manipulator arms in the presence of environmental constraints"."""
 
 __version__ = "0.1.0"
+
+from .arm import arm_dynamics
+
+__all__ = ["arm_dynamics", "__version__"]

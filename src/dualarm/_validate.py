@@ -1,0 +1,119 @@
+"""Input checks for the public entry points (never called inside model kernels).
+
+Every check raises ``ValueError`` (wrong shape, NaN/inf, out of range) or ``TypeError``
+(not numeric, wrong kind) with a message that names the argument and what is allowed.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+__all__ = ["array", "real", "elbow_signs", "geometry_vector", "lengths_array"]
+
+
+def array(value, name: str, shape: tuple[int, ...], *, positive: bool = False) -> np.ndarray:
+    """Return ``value`` as a finite float64 array of exactly ``shape``.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument to check.
+    name : str
+        Its name, used in the error message.
+    shape : tuple of int
+        The required shape.
+    positive : bool
+        Also require every entry to be > 0.
+    """
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be a real array of shape {shape}, got {type(value).__name__}")
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and the like
+        raise ValueError(f"{name} must be a real array of shape {shape}: {exc}") from None
+    if arr.dtype == object or not (
+        np.issubdtype(arr.dtype, np.floating)
+        or np.issubdtype(arr.dtype, np.integer)
+        or np.issubdtype(arr.dtype, np.bool_)
+    ):
+        raise TypeError(f"{name} must be a real array of shape {shape}, got dtype {arr.dtype}")
+    if arr.shape != tuple(shape):
+        raise ValueError(f"{name} must have shape {tuple(shape)}, got shape {arr.shape}")
+    arr = np.array(arr, dtype=np.float64)  # a private copy
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite (no NaN or inf), got {arr.tolist()}")
+    if positive and not np.all(arr > 0.0):
+        raise ValueError(f"{name} must be > 0 elementwise, got {arr.tolist()}")
+    return arr
+
+
+def real(
+    value,
+    name: str,
+    *,
+    lo: float | None = None,
+    hi: float | None = None,
+    lo_open: bool = False,
+    hi_open: bool = False,
+) -> float:
+    """Return ``value`` as a finite float in the interval given by ``lo``, ``hi``.
+
+    ``lo_open``/``hi_open`` make the corresponding end of the interval open.
+    """
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        if isinstance(value, np.ndarray) and value.shape == () and np.isrealobj(value):
+            value = value.item()
+        else:
+            raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {x}")
+    left = "(" if lo_open else "["
+    right = ")" if hi_open else "]"
+    interval = f"{left}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}{right}"
+    if lo is not None and (x < lo or (lo_open and x == lo)):
+        raise ValueError(f"{name} must lie in {interval}, got {x}")
+    if hi is not None and (x > hi or (hi_open and x == hi)):
+        raise ValueError(f"{name} must lie in {interval}, got {x}")
+    return x
+
+
+_ELBOW = {"up": -1.0, "down": 1.0}
+
+
+def elbow_signs(value, name: str = "elbow", n: int = 2) -> np.ndarray:
+    """Turn ``"up"``/``"down"`` (or a sequence of ``n`` of them) into signs of q_i2.
+
+    Elbow up is q_i2 < 0 (sign -1) in each robot's own frame, elbow down is q_i2 > 0 (+1).
+    """
+    if isinstance(value, str):
+        if value not in _ELBOW:
+            raise ValueError(f"{name} must be 'up' or 'down', got {value!r}")
+        return np.full(n, _ELBOW[value])
+    try:
+        items = list(value)
+    except TypeError:
+        raise TypeError(
+            f"{name} must be 'up', 'down' or a sequence of {n} of them, got {value!r}"
+        ) from None
+    if len(items) != n or not all(isinstance(v, str) and v in _ELBOW for v in items):
+        raise ValueError(f"{name} must be 'up', 'down' or a sequence of {n} of them, got {value!r}")
+    return np.array([_ELBOW[v] for v in items])
+
+
+def lengths_array(value, name: str = "lengths") -> np.ndarray:
+    """Link lengths of both arms, shape (2, 3), every entry > 0."""
+    return array(value, name, (2, 3), positive=True)
+
+
+def geometry_vector(value, name: str = "geom") -> np.ndarray:
+    """geom = [d1, d2, d3, alpha, g]: finite, d3 > 0, 0 <= alpha <= 1."""
+    geom = array(value, name, (5,))
+    if not geom[2] > 0.0:
+        raise ValueError(f"{name}[2] (d3, the circle radius) must be > 0, got {geom[2]}")
+    if not 0.0 <= geom[3] <= 1.0:
+        raise ValueError(f"{name}[3] (alpha) must lie in [0, 1], got {geom[3]}")
+    return geom

@@ -1,0 +1,271 @@
+"""The closed chain: object (36), grasp relations (3)-(5), circle (8)-(9), (37), joint-space
+model (12)-(16).
+
+All functions are model kernels (numba-friendly numpy, no checks). Conventions (DESIGN.md 1):
+
+* q = [q_1; q_2] (6,), each robot's joint angles in its own base frame.
+* lengths (2, 3), geom = [d1, d2, d3, alpha, g] (5,), beta = [m0, I0, beta_1, beta_2] (14,).
+* Robot i = 1, 2 (the paper's index). p = [x, y, theta] = L_i x^i + o_i with
+  L_1 = I, o_1 = [-d1, 0, 0] and L_2 = diag(-1, 1, -1), o_2 = [d2, 0, 0] (Section IV): robot 2's
+  frame is mirrored, its x axis along -X. L_i is constant, so A_i = L_i J_i and Adot_i = L_i Jdot_i.
+* f = [f_int,x, f_int,y, m_int,z, f_n] (4,): the multipliers of D^T in (12).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .arm import (
+    arm_dynamics_kernel,
+    arm_jacobian,
+    arm_jacobian_dot,
+    arm_regressor,
+    forward_kinematics,
+)
+
+__all__ = [
+    "L_MATRICES",
+    "object_dynamics",
+    "object_regressor",
+    "object_pose_from_arm",
+    "grasp_jacobian",
+    "grasp_jacobian_dot",
+    "surface_constraint",
+    "surface_jacobian",
+    "surface_jacobian_dot",
+    "constraints",
+    "constraint_jacobian",
+    "constraint_jacobian_dot",
+    "constraint_drift",
+    "chain_dynamics",
+    "disturbance_torque",
+    "chain_regressor",
+    "internal_force",
+]
+
+#: L_i of (4): L_MATRICES[0] = L_1 = I, L_MATRICES[1] = L_2 = diag(-1, 1, -1).
+L_MATRICES = np.array(
+    [
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]],
+    ]
+)
+
+
+def object_dynamics(beta0, g):
+    """M_0 = diag(m0, m0, I0) and G_0 = [0, m0 g, 0] of the object, Eq. (36); C_0 = 0.
+
+    Parameters
+    ----------
+    beta0 : ndarray (2,)
+        [m0, I0].
+    g : float
+
+    Returns
+    -------
+    M0 : ndarray (3, 3)
+    G0 : ndarray (3,)
+    """
+    M0 = np.zeros((3, 3))
+    M0[0, 0] = beta0[0]
+    M0[1, 1] = beta0[0]
+    M0[2, 2] = beta0[1]
+    G0 = np.zeros(3)
+    G0[1] = beta0[0] * g
+    return M0, G0
+
+
+def object_regressor(pdd_eq, g):
+    """Y_0 (3, 2) with M_0 pdd_eq + C_0 pd_eq + G_0 = Y_0 beta_0, Eqs. (6), (36) (C_0 = 0)."""
+    Y0 = np.zeros((3, 2))
+    Y0[0, 0] = pdd_eq[0]
+    Y0[1, 0] = pdd_eq[1] + g
+    Y0[2, 1] = pdd_eq[2]
+    return Y0
+
+
+def object_pose_from_arm(i, qi, Li, geom):
+    """Phi_i(q_i): the object pose p seen through robot i's grasp, Eq. (5) with Section IV.
+
+    Robot 1: p = [x_e1 - d1, y_e1, theta_1]; robot 2: p = [d2 - x_e2, y_e2, -theta_2].
+    """
+    x = forward_kinematics(qi, Li)
+    p = np.zeros(3)
+    if i == 1:
+        p[0] = x[0] - geom[0]
+        p[1] = x[1]
+        p[2] = x[2]
+    else:
+        p[0] = geom[1] - x[0]
+        p[1] = x[1]
+        p[2] = -x[2]
+    return p
+
+
+def grasp_jacobian(i, qi, Li):
+    """A_i = L_i J_i (3, 3), pd = A_i qd_i, Eq. (5)."""
+    return L_MATRICES[i - 1] @ arm_jacobian(qi, Li)
+
+
+def grasp_jacobian_dot(i, qi, qdi, Li):
+    """Adot_i = L_i Jdot_i (3, 3) (L_i constant), Eq. (5)."""
+    return L_MATRICES[i - 1] @ arm_jacobian_dot(qi, qdi, Li)
+
+
+def surface_constraint(p, geom):
+    """Phi_0(p) = sqrt(x^2 + y^2) - d3 (the circle), Eqs. (8), (37)."""
+    return np.sqrt(p[0] * p[0] + p[1] * p[1]) - geom[2]
+
+
+def surface_jacobian(p):
+    """J_c(p) = dPhi_0/dp = [cos phi, sin phi, 0] (3,), phi the object's polar angle, (9), (37)."""
+    r = np.sqrt(p[0] * p[0] + p[1] * p[1])
+    Jc = np.zeros(3)
+    Jc[0] = p[0] / r
+    Jc[1] = p[1] / r
+    return Jc
+
+
+def surface_jacobian_dot(p, pd):
+    """dJ_c/dt (3,) along pd: d/dt [x/r, y/r] = [y, -x] (y xd - x yd) / r^3."""
+    r2 = p[0] * p[0] + p[1] * p[1]
+    r3 = r2 * np.sqrt(r2)
+    cross = p[1] * pd[0] - p[0] * pd[1]
+    Jcd = np.zeros(3)
+    Jcd[0] = p[1] * cross / r3
+    Jcd[1] = -p[0] * cross / r3
+    return Jcd
+
+
+def constraints(q, lengths, geom):
+    """Phi(q) (4,) = [Phi_1(q_1) - Phi_2(q_2); alpha Phi_0(Phi_1) + (1 - alpha) Phi_0(Phi_2)],
+    Eq. (14)."""
+    alpha = geom[3]
+    p1 = object_pose_from_arm(1, q[0:3], lengths[0], geom)
+    p2 = object_pose_from_arm(2, q[3:6], lengths[1], geom)
+    out = np.zeros(4)
+    out[0:3] = p1 - p2
+    out[3] = alpha * surface_constraint(p1, geom) + (1.0 - alpha) * surface_constraint(p2, geom)
+    return out
+
+
+def constraint_jacobian(q, lengths, geom):
+    """D(q) = dPhi/dq (4, 6), Eq. (13) (the "w" printed in front of it is an OCR slip).
+
+    D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]]. The paper writes J_c(p)
+    in both blocks; taking J_c at each robot's own estimate Phi_i makes D the exact Jacobian of
+    (14) everywhere, and the two agree on the constraint manifold.
+    """
+    alpha = geom[3]
+    q1 = q[0:3]
+    q2 = q[3:6]
+    A1 = grasp_jacobian(1, q1, lengths[0])
+    A2 = grasp_jacobian(2, q2, lengths[1])
+    Jc1 = surface_jacobian(object_pose_from_arm(1, q1, lengths[0], geom))
+    Jc2 = surface_jacobian(object_pose_from_arm(2, q2, lengths[1], geom))
+    D = np.zeros((4, 6))
+    D[0:3, 0:3] = A1
+    D[0:3, 3:6] = -A2
+    D[3, 0:3] = alpha * (Jc1 @ A1)
+    D[3, 3:6] = (1.0 - alpha) * (Jc2 @ A2)
+    return D
+
+
+def constraint_jacobian_dot(q, qd, lengths, geom):
+    """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13))."""
+    alpha = geom[3]
+    q1 = q[0:3]
+    q2 = q[3:6]
+    qd1 = qd[0:3]
+    qd2 = qd[3:6]
+    A1 = grasp_jacobian(1, q1, lengths[0])
+    A2 = grasp_jacobian(2, q2, lengths[1])
+    A1d = grasp_jacobian_dot(1, q1, qd1, lengths[0])
+    A2d = grasp_jacobian_dot(2, q2, qd2, lengths[1])
+    p1 = object_pose_from_arm(1, q1, lengths[0], geom)
+    p2 = object_pose_from_arm(2, q2, lengths[1], geom)
+    Jc1 = surface_jacobian(p1)
+    Jc2 = surface_jacobian(p2)
+    Jc1d = surface_jacobian_dot(p1, A1 @ qd1)
+    Jc2d = surface_jacobian_dot(p2, A2 @ qd2)
+    Dd = np.zeros((4, 6))
+    Dd[0:3, 0:3] = A1d
+    Dd[0:3, 3:6] = -A2d
+    Dd[3, 0:3] = alpha * (Jc1d @ A1 + Jc1 @ A1d)
+    Dd[3, 3:6] = (1.0 - alpha) * (Jc2d @ A2 + Jc2 @ A2d)
+    return Dd
+
+
+def constraint_drift(q, qd, lengths, geom):
+    """Ddot(q, qd) qd (4,): the velocity-product term of Phi-ddot = D qdd + Ddot qd, (13)-(14)."""
+    return constraint_jacobian_dot(q, qd, lengths, geom) @ qd
+
+
+def chain_dynamics(q, qd, beta, lengths, geom):
+    """Joint-space M (6, 6), C (6, 6), G (6,) of the closed chain, Eq. (13).
+
+    M = blockdiag(M_1 + alpha A_1^T M_0 A_1, M_2 + (1 - alpha) A_2^T M_0 A_2),
+    C = blockdiag(C_1 + alpha A_1^T M_0 Adot_1, C_2 + (1 - alpha) A_2^T M_0 Adot_2)  (C_0 = 0),
+    G = [G_1 + alpha A_1^T G_0; G_2 + (1 - alpha) A_2^T G_0].
+    """
+    alpha = geom[3]
+    g = geom[4]
+    M0, G0 = object_dynamics(beta[0:2], g)
+    M = np.zeros((6, 6))
+    C = np.zeros((6, 6))
+    G = np.zeros(6)
+    for k in range(2):
+        i = k + 1
+        w = alpha if i == 1 else 1.0 - alpha
+        qi = q[3 * k : 3 * k + 3]
+        qdi = qd[3 * k : 3 * k + 3]
+        Mi, Ci, Gi = arm_dynamics_kernel(qi, qdi, beta[2 + 6 * k : 8 + 6 * k], lengths[k], g)
+        Ai = grasp_jacobian(i, qi, lengths[k])
+        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
+        AtM0 = Ai.T @ M0
+        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * (AtM0 @ Ai)
+        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * (AtM0 @ Aid)
+        G[3 * k : 3 * k + 3] = Gi + w * (Ai.T @ G0)
+    return M, C, G
+
+
+def disturbance_torque(q, f1, f2, f0, lengths, geom):
+    """Joint-space disturbance f~(q, t) = [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0],
+    Eq. (13). f1, f2 (3,) act on the joints of robots 1, 2; f0 (3,) on the object."""
+    alpha = geom[3]
+    A1 = grasp_jacobian(1, q[0:3], lengths[0])
+    A2 = grasp_jacobian(2, q[3:6], lengths[1])
+    out = np.zeros(6)
+    out[0:3] = f1 + alpha * (A1.T @ f0)
+    out[3:6] = f2 + (1.0 - alpha) * (A2.T @ f0)
+    return out
+
+
+def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
+    """Y (6, 14) with M qdd_eq + C(q, qd) qd_eq + G = Y beta, Eqs. (15)-(16).
+
+    Y = [[alpha A_1^T Y_0(pdd_1eq), Y_1, 0], [(1 - alpha) A_2^T Y_0(pdd_2eq), 0, Y_2]] with
+    pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq (Adot_i along the actual rates).
+    """
+    alpha = geom[3]
+    g = geom[4]
+    Y = np.zeros((6, 14))
+    for k in range(2):
+        i = k + 1
+        w = alpha if i == 1 else 1.0 - alpha
+        qi = q[3 * k : 3 * k + 3]
+        qdi = qd[3 * k : 3 * k + 3]
+        ai = qdd_eq[3 * k : 3 * k + 3]
+        vi = qd_eq[3 * k : 3 * k + 3]
+        Ai = grasp_jacobian(i, qi, lengths[k])
+        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
+        pdd_eq = Ai @ ai + Aid @ vi
+        Y[3 * k : 3 * k + 3, 0:2] = w * (Ai.T @ object_regressor(pdd_eq, g))
+        Y[3 * k : 3 * k + 3, 2 + 6 * k : 8 + 6 * k] = arm_regressor(qi, qdi, ai, vi, lengths[k], g)
+    return Y
+
+
+def internal_force(F1, F2, alpha):
+    """f_int = (1 - alpha) F_1 - alpha F_2 (3,), Eq. (10); F_i is what robot i applies to the
+    object, in the object (world) frame."""
+    return (1.0 - alpha) * F1 - alpha * F2

@@ -1,0 +1,245 @@
+"""The true constrained dynamics of the two arms, the object and the circle (12)-(14).
+
+How the plant is integrated (the choice the issue asks for)
+-----------------------------------------------------------
+The physics is the index-3 DAE (12) with Phi(q) = 0. At every state we solve the KKT system
+
+    [M   D^T] [qdd]   [tau - C qd - G - f~]
+    [D    0 ] [ f ] = [     -Ddot qd       ]                                   (12)-(14)
+
+which gives the accelerations and, as its multipliers, the physical forces
+f = [f_int; f_n] (DESIGN.md 1), see :func:`constrained_accelerations`.
+
+We do *not* integrate q, qd (6 + 6 states) with these accelerations: D qdd + Ddot qd = 0 only
+keeps Phi-ddot = 0, so round-off and integrator error make Phi(q) and D qd drift linearly and
+quadratically in time, and one would need Baumgarte terms or projections (extra tuning knobs that
+change the physics the book is trying to show). Instead the state is the k = 2 independent
+coordinates of the object on the circle and their rates, z = [x, theta, xdot, thetadot]
+(Section IV: r_p = [x, theta]). At each evaluation :func:`manifold_state_kernel` rebuilds the
+full (q, qd) by closed-form inverse kinematics (y = +sqrt(d3^2 - x^2), both arms elbow up by
+default) and qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot], so Phi(q) = 0 and D qd = 0 hold to
+round-off by construction at every step, whatever the step size. The KKT solve then supplies
+qdd and f, and zdot = [xdot, thetadot, J_p qdd + Jdot_p qd] (:func:`reduced_state_derivative`).
+The price is one IK per evaluation, which is cheap (closed form), and the restriction to states
+on the manifold -- which is exactly what the paper assumes (the object starts on
+{Phi_0 = 0, J_c pd = 0}).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate
+from .arm import inverse_kinematics_kernel
+from .closed_chain import (
+    chain_dynamics,
+    constraint_drift,
+    constraint_jacobian,
+    disturbance_torque,
+)
+from .reduced import motion_jacobian, motion_jacobian_dot, transformation_jacobian_inverse
+
+__all__ = [
+    "constrained_accelerations",
+    "constrained_accelerations_kernel",
+    "manifold_state",
+    "manifold_state_kernel",
+    "reduced_state_derivative",
+    "STATUS_MESSAGES",
+]
+
+#: Meaning of the integer status returned by :func:`manifold_state_kernel`.
+STATUS_MESSAGES = (
+    "ok",
+    "rp[0] = x must satisfy |x| < d3 (the object must lie on the upper half of the circle)",
+    "the object pose is out of reach of robot 1",
+    "the object pose is out of reach of robot 2",
+)
+
+
+def constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom):
+    """Joint accelerations and constraint forces from the KKT form of (12)-(14) (kernel).
+
+    Solves [M D^T; D 0] [qdd; f] = [tau - C qd - G - f~; -Ddot qd].
+
+    Returns
+    -------
+    qdd : ndarray (6,)
+    f : ndarray (4,)
+        [f_int,x, f_int,y, m_int,z, f_n] (10), (9).
+    """
+    M, C, G = chain_dynamics(q, qd, beta, lengths, geom)
+    D = constraint_jacobian(q, lengths, geom)
+    K = np.zeros((10, 10))
+    K[0:6, 0:6] = M
+    K[0:6, 6:10] = D.T
+    K[6:10, 0:6] = D
+    rhs = np.zeros(10)
+    rhs[0:6] = tau - C @ qd - G - fdist
+    rhs[6:10] = -constraint_drift(q, qd, lengths, geom)
+    sol = np.linalg.solve(K, rhs)
+    return sol[0:6].copy(), sol[6:10].copy()
+
+
+def constrained_accelerations(q, qd, tau, fdist, beta, lengths, geom):
+    """The true plant: qdd and f for a state and a joint torque, Eqs. (12)-(14).
+
+    Solves  M qdd + C qd + G + f~ = tau - D^T f  together with  D qdd + Ddot qd = 0.
+
+    Parameters
+    ----------
+    q, qd : array_like (6,)
+        Joint angles and rates [q_1; q_2] (each robot in its own frame).
+    tau : array_like (6,)
+        Joint torques [tau_1; tau_2] [N m].
+    fdist : array_like (6,)
+        Joint-space disturbance f~(q, t) of (13), e.g. from
+        :func:`dualarm.closed_chain.disturbance_torque`.
+    beta : array_like (14,)
+        [m0, I0, beta_1, beta_2] (true parameters).
+    lengths : array_like (2, 3)
+        Link lengths, > 0.
+    geom : array_like (5,)
+        [d1, d2, d3, alpha, g] with d3 > 0, 0 <= alpha <= 1.
+
+    Returns
+    -------
+    qdd : ndarray (6,)
+    f : ndarray (4,)
+        [f_int,x, f_int,y, m_int,z, f_n]: internal force (10) and normal multiplier (9)
+        (f_n < 0 presses the object into the disc).
+    """
+    q = _validate.array(q, "q", (6,))
+    qd = _validate.array(qd, "qd", (6,))
+    tau = _validate.array(tau, "tau", (6,))
+    fdist = _validate.array(fdist, "fdist", (6,))
+    beta = _validate.array(beta, "beta", (14,))
+    lengths = _validate.lengths_array(lengths)
+    geom = _validate.geometry_vector(geom)
+    return constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom)
+
+
+def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
+    """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
+
+    The object is at p = [x, +sqrt(d3^2 - x^2), theta]; robot 1's hand at
+    [x + d1, y, theta], robot 2's at [d2 - x, y, -theta] (own frames); q_i by
+    :func:`dualarm.arm.inverse_kinematics_kernel` with sign(q_i2) = elbow_signs[i - 1];
+    qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17).
+
+    Returns
+    -------
+    q, qd : ndarray (6,)
+    status : int
+        Index into :data:`STATUS_MESSAGES` (0 = ok); q, qd are zeros otherwise.
+    """
+    q = np.zeros(6)
+    qd = np.zeros(6)
+    d3 = geom[2]
+    x = rp[0]
+    if not (abs(x) < d3):
+        return q, qd, 1
+    y = np.sqrt(d3 * d3 - x * x)
+    xe = np.zeros(3)
+    xe[0] = x + geom[0]
+    xe[1] = y
+    xe[2] = rp[1]
+    q1, ok1 = inverse_kinematics_kernel(xe, lengths[0], elbow_signs[0])
+    if not ok1:
+        return q, qd, 2
+    xe[0] = geom[1] - x
+    xe[2] = -rp[1]
+    q2, ok2 = inverse_kinematics_kernel(xe, lengths[1], elbow_signs[1])
+    if not ok2:
+        return q, qd, 3
+    q[0:3] = q1
+    q[3:6] = q2
+    rd = np.zeros(6)
+    rd[4] = rpd[0]
+    rd[5] = rpd[1]
+    qd[:] = transformation_jacobian_inverse(q, lengths, geom) @ rd
+    return q, qd, 0
+
+
+def manifold_state(rp, rpd, lengths, geom, elbow="up"):
+    """The full joint state on the constraint manifold from the object's (x, theta) and rates.
+
+    Validated public entry point for :func:`manifold_state_kernel`.
+
+    Parameters
+    ----------
+    rp : array_like (2,)
+        [x, theta] of the object [m, rad], |x| < d3 (object on the upper half circle).
+    rpd : array_like (2,)
+        [xdot, thetadot] [m/s, rad/s].
+    lengths : array_like (2, 3)
+    geom : array_like (5,)
+    elbow : "up", "down" or a pair of them
+        Elbow of robot 1 and robot 2 (up: q_i2 < 0 in each robot's own frame, the default).
+
+    Returns
+    -------
+    q, qd : ndarray (6,)
+        With Phi(q) = 0 and D(q) qd = 0 to round-off.
+
+    Raises
+    ------
+    ValueError
+        Bad shapes or values, |x| >= d3, or a hand pose out of reach (the message names rp).
+    """
+    rp = _validate.array(rp, "rp", (2,))
+    rpd = _validate.array(rpd, "rpd", (2,))
+    lengths = _validate.lengths_array(lengths)
+    geom = _validate.geometry_vector(geom)
+    signs = _validate.elbow_signs(elbow, "elbow", 2)
+    q, qd, status = manifold_state_kernel(rp, rpd, lengths, geom, signs)
+    if status != 0:
+        raise ValueError(f"rp = {rp.tolist()}: {STATUS_MESSAGES[status]} (d3 = {geom[2]})")
+    return q, qd
+
+
+def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_signs):
+    """Time derivative of the plant state z = [x, theta, xdot, thetadot] (kernel).
+
+    See the module docstring for why the plant is integrated in these k = 2 coordinates.
+
+    Parameters
+    ----------
+    z : ndarray (4,)
+        [x, theta, xdot, thetadot] of the object.
+    tau : ndarray (6,)
+        Joint torques (held constant over a control period by the caller).
+    f1, f2, f0 : ndarray (3,)
+        Disturbances f~_1(t), f~_2(t) (robot joints) and f~_0(t) (object) at the current time.
+    beta : ndarray (14,)
+        True parameters.
+    lengths : ndarray (2, 3)
+    geom : ndarray (5,)
+    elbow_signs : ndarray (2,)
+        Sign of q_i2 for each robot (-1.0 = elbow up).
+
+    Returns
+    -------
+    zdot : ndarray (4,)
+    q, qd, qdd : ndarray (6,)
+        The joint state and accelerations at z.
+    f : ndarray (4,)
+        Constraint forces [f_int; f_n] at z.
+    status : int
+        0 if z is a valid manifold state, else an index into :data:`STATUS_MESSAGES`
+        (then zdot, qdd and f are zeros).
+    """
+    zdot = np.zeros(4)
+    qdd = np.zeros(6)
+    f = np.zeros(4)
+    q, qd, status = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow_signs)
+    if status != 0:
+        return zdot, q, qd, qdd, f, status
+    fdist = disturbance_torque(q, f1, f2, f0, lengths, geom)
+    qdd, f = constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom)
+    rpdd = motion_jacobian(q, lengths, geom) @ qdd + motion_jacobian_dot(q, qd, lengths, geom) @ qd
+    zdot[0] = z[2]
+    zdot[1] = z[3]
+    zdot[2] = rpdd[0]
+    zdot[3] = rpdd[1]
+    return zdot, q, qd, qdd, f, 0

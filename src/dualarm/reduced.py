@@ -1,0 +1,178 @@
+"""The transformed coordinates r = [r_f; r_p] = [Phi(q); Psi(q)] and the model (17)-(21).
+
+All functions are model kernels (numba-friendly numpy, no checks); argument conventions as in
+:mod:`dualarm.closed_chain`.
+
+Choice (DESIGN.md 1): the paper only says r_p = [x, theta]. Off the constraint manifold the two
+robots disagree about the object pose, so we take x and theta from the alpha-weighted average
+alpha Phi_1(q_1) + (1 - alpha) Phi_2(q_2). It is symmetric, consistent with the weighting of
+(13)-(14), and gives J_q a closed-form inverse (:func:`transformation_jacobian_inverse`). On the
+manifold every choice gives the same r_p.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .closed_chain import (
+    chain_dynamics,
+    chain_regressor,
+    constraint_jacobian,
+    constraint_jacobian_dot,
+    grasp_jacobian,
+    grasp_jacobian_dot,
+    object_pose_from_arm,
+    surface_jacobian,
+)
+
+__all__ = [
+    "generalized_coordinates",
+    "motion_jacobian",
+    "motion_jacobian_dot",
+    "transformation_jacobian",
+    "transformation_jacobian_dot",
+    "transformation_jacobian_inverse",
+    "reduced_dynamics",
+    "reduced_disturbance",
+    "reduced_regressor",
+]
+
+
+def generalized_coordinates(q, lengths, geom):
+    """r_p = Psi(q) = [x, theta] (2,) of alpha Phi_1(q_1) + (1 - alpha) Phi_2(q_2), Eq. (17)."""
+    alpha = geom[3]
+    p = alpha * object_pose_from_arm(1, q[0:3], lengths[0], geom) + (
+        1.0 - alpha
+    ) * object_pose_from_arm(2, q[3:6], lengths[1], geom)
+    out = np.zeros(2)
+    out[0] = p[0]
+    out[1] = p[2]
+    return out
+
+
+def motion_jacobian(q, lengths, geom):
+    """J_p = dPsi/dq (2, 6) = rows x and theta of [alpha A_1, (1 - alpha) A_2], Eq. (17)."""
+    alpha = geom[3]
+    A1 = grasp_jacobian(1, q[0:3], lengths[0])
+    A2 = grasp_jacobian(2, q[3:6], lengths[1])
+    Jp = np.zeros((2, 6))
+    Jp[0, 0:3] = alpha * A1[0]
+    Jp[0, 3:6] = (1.0 - alpha) * A2[0]
+    Jp[1, 0:3] = alpha * A1[2]
+    Jp[1, 3:6] = (1.0 - alpha) * A2[2]
+    return Jp
+
+
+def motion_jacobian_dot(q, qd, lengths, geom):
+    """dJ_p/dt (2, 6) along qd."""
+    alpha = geom[3]
+    A1d = grasp_jacobian_dot(1, q[0:3], qd[0:3], lengths[0])
+    A2d = grasp_jacobian_dot(2, q[3:6], qd[3:6], lengths[1])
+    Jpd = np.zeros((2, 6))
+    Jpd[0, 0:3] = alpha * A1d[0]
+    Jpd[0, 3:6] = (1.0 - alpha) * A2d[0]
+    Jpd[1, 0:3] = alpha * A1d[2]
+    Jpd[1, 3:6] = (1.0 - alpha) * A2d[2]
+    return Jpd
+
+
+def transformation_jacobian(q, lengths, geom):
+    """J_q = [D; J_p] (6, 6), r-dot = J_q q-dot, Eq. (17)."""
+    Jq = np.zeros((6, 6))
+    Jq[0:4] = constraint_jacobian(q, lengths, geom)
+    Jq[4:6] = motion_jacobian(q, lengths, geom)
+    return Jq
+
+
+def transformation_jacobian_dot(q, qd, lengths, geom):
+    """Jdot_q = [Ddot; Jdot_p] (6, 6) along qd (used in (19) and (21))."""
+    Jqd = np.zeros((6, 6))
+    Jqd[0:4] = constraint_jacobian_dot(q, qd, lengths, geom)
+    Jqd[4:6] = motion_jacobian_dot(q, qd, lengths, geom)
+    return Jqd
+
+
+def transformation_jacobian_inverse(q, lengths, geom):
+    """J_q^{-1} (6, 6) in closed form.
+
+    J_q = S blockdiag(A_1, A_2), where S maps the two robots' object velocities
+    [pd_1; pd_2] to r-dot. Write u = pd_1 - pd_2 (rows 1-3 of r-dot) and
+    w = alpha pd_1 + (1 - alpha) pd_2 (its x and theta are rows 5-6). Row 4 is
+    cbar . w + alpha (1 - alpha) (J_c1 - J_c2) . u with cbar = alpha J_c1 + (1 - alpha) J_c2,
+    which fixes w_y (cbar_y != 0 while the object is above y = 0). Then
+    pd_1 = w + (1 - alpha) u, pd_2 = w - alpha u and q-dot_i = A_i^{-1} pd_i, with
+    A_i^{-1} = J_i^{-1} L_i (L_i^{-1} = L_i). Singular only where an arm Jacobian is singular or
+    cbar_y = 0.
+    """
+    alpha = geom[3]
+    q1 = q[0:3]
+    q2 = q[3:6]
+    Jc1 = surface_jacobian(object_pose_from_arm(1, q1, lengths[0], geom))
+    Jc2 = surface_jacobian(object_pose_from_arm(2, q2, lengths[1], geom))
+    cbar = alpha * Jc1 + (1.0 - alpha) * Jc2
+    dJc = alpha * (1.0 - alpha) * (Jc1 - Jc2)
+    # W (3, 6): w = W r-dot; U (3, 6): u = U r-dot
+    W = np.zeros((3, 6))
+    W[0, 4] = 1.0
+    W[2, 5] = 1.0
+    W[1, 0] = -dJc[0] / cbar[1]
+    W[1, 1] = -dJc[1] / cbar[1]
+    W[1, 2] = -dJc[2] / cbar[1]
+    W[1, 3] = 1.0 / cbar[1]
+    W[1, 4] = -cbar[0] / cbar[1]
+    U = np.zeros((3, 6))
+    U[0, 0] = 1.0
+    U[1, 1] = 1.0
+    U[2, 2] = 1.0
+    A1inv = np.linalg.inv(grasp_jacobian(1, q1, lengths[0]))
+    A2inv = np.linalg.inv(grasp_jacobian(2, q2, lengths[1]))
+    Jinv = np.zeros((6, 6))
+    Jinv[0:3] = A1inv @ (W + (1.0 - alpha) * U)
+    Jinv[3:6] = A2inv @ (W - alpha * U)
+    return Jinv
+
+
+def reduced_dynamics(q, qd, beta, lengths, geom):
+    """H, C_r, G_r of the transformed model (18)-(19).
+
+    H = J_q^{-T} M J_q^{-1},  C_r = J_q^{-T} C J_q^{-1} - H Jdot_q J_q^{-1},  G_r = J_q^{-T} G.
+
+    Returns
+    -------
+    H : ndarray (6, 6)
+    C_r : ndarray (6, 6)
+    G_r : ndarray (6,)
+    """
+    M, C, G = chain_dynamics(q, qd, beta, lengths, geom)
+    Jinv = transformation_jacobian_inverse(q, lengths, geom)
+    Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
+    JinvT = Jinv.T
+    H = JinvT @ M @ Jinv
+    Cr = JinvT @ C @ Jinv - H @ Jqd @ Jinv
+    Gr = JinvT @ G
+    return H, Cr, Gr
+
+
+def reduced_disturbance(q, fdist, lengths, geom):
+    """F~(r, t) = J_q^{-T} f~(q, t) (6,), Eq. (19)."""
+    return transformation_jacobian_inverse(q, lengths, geom).T @ fdist
+
+
+def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
+    """Y_r = J_q^{-T} Y(q, qd, qdd_eq, qd_eq) (6, 14), Eqs. (20)-(21).
+
+    qd_eq = J_q^{-1} rd_eq and qdd_eq = J_q^{-1} (rdd_eq - Jdot_q qd_eq), so that
+    H rdd_eq + C_r rd_eq + G_r = Y_r beta.
+
+    Returns
+    -------
+    Y_r : ndarray (6, 14)
+    qdd_eq : ndarray (6,)
+    qd_eq : ndarray (6,)
+    """
+    Jinv = transformation_jacobian_inverse(q, lengths, geom)
+    Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
+    qd_eq = Jinv @ rd_eq
+    qdd_eq = Jinv @ (rdd_eq - Jqd @ qd_eq)
+    Yr = Jinv.T @ chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom)
+    return Yr, qdd_eq, qd_eq
