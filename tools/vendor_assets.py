@@ -1,0 +1,296 @@
+"""Vendor the JavaScript the built book needs, so that it works with no network.
+
+By default a Jupyter Book page loads MathJax, RequireJS and the ipywidgets HTML manager from
+content delivery networks; offline the math then shows as raw LaTeX and widgets stay empty.
+This script fetches pinned versions through package registries instead and writes them to
+``_vendor/`` at the repository root, which ``_config.yml`` serves as a Sphinx static folder
+(it lands in ``_build/html/_static/``):
+
+* ``mathjax/``       MathJax 3 (npm ``mathjax``), the ``es5`` CHTML build;
+* ``requirejs/``     RequireJS (npm ``requirejs``), needed by the widget manager;
+* ``html-manager/``  ``@jupyter-widgets/html-manager`` (npm), the version range that the
+  installed ipywidgets 8 declares, with its font files;
+* ``widgets-setup.js`` tells the widget manager where its fonts are;
+* ``viser-client/``  the single-file viser web client, copied from the installed ``viser``
+  wheel (it must match the Python package's version), for offline playback of recordings;
+* ``MANIFEST.json``  what was vendored: versions, checksums, licences.
+
+Every npm tarball is checked against the sha512 integrity pinned below; every viser file is
+checked against the sha256 in the installed wheel's RECORD. The folder is replaced atomically,
+so a failed run leaves the previous copy untouched. A run is a no-op when ``MANIFEST.json``
+already describes the pinned versions.
+
+Usage::
+
+    python tools/vendor_assets.py            # vendor what is missing or out of date
+    python tools/vendor_assets.py --force    # fetch again
+    python tools/vendor_assets.py --check    # exit 1 unless the vendored copy is current
+
+The module is also a Sphinx extension (``local_extensions`` in ``_config.yml``): each
+``jupyter-book build`` calls :func:`ensure_vendored` before anything else, so the README's build
+command and the test suite never produce a book that reaches out to the network.
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import csv
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tarfile
+import tempfile
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+VENDOR_DIR = ROOT / "_vendor"
+MANIFEST = "MANIFEST.json"
+
+
+@dataclass(frozen=True)
+class NpmPin:
+    """One npm package at one version, with the registry's sha512 integrity of its tarball."""
+
+    key: str  # folder name under _vendor/
+    name: str
+    version: str
+    integrity: str
+    keep: tuple[str, ...]  # paths inside the tarball's package/ folder to copy
+    drop: tuple[str, ...] = ()  # substrings of paths to leave out (licence texts always stay)
+
+
+NPM_PINS = (
+    NpmPin(
+        key="mathjax",
+        name="mathjax",
+        version="3.2.2",
+        integrity="sha512-Bt+SSVU8eBG27zChVewOicYs7Xsdt40qm4+UpHyX7k0/O9NliPc+x77k1/FEsPsjKPZGJvtRZM1vO+geW0OhGw==",
+        keep=("es5", "LICENSE"),
+        # The book uses the CHTML output only; the SVG builds and the node entry point are
+        # 10 MB of files no page loads.
+        drop=("svg", "node-main"),
+    ),
+    NpmPin(
+        key="requirejs",
+        name="requirejs",
+        version="2.3.8",
+        integrity="sha512-7/cTSLOdYkNBNJcDMWf+luFvMriVm7eYxp4BcFCsAX0wF421Vyce5SXP17c+Jd5otXKGNehIonFlyQXSowL6Mw==",
+        keep=("require.js", "package.json"),
+    ),
+    NpmPin(
+        key="html-manager",
+        name="@jupyter-widgets/html-manager",
+        version="1.0.15",
+        integrity="sha512-5thBIV6ymNgmPVOHvzx+gGy8ZSKmSazhtGw4/c4xJDVzRhG9PTeQsRjF3FUTopvFi//SABeNz1yp47bCrJ3CQA==",
+        # embed-amd.js bundles the base and controls widgets; the hashed files are the
+        # Font Awesome fonts its CSS refers to.
+        keep=("dist", "package.json"),
+        drop=(".map", "/embed.js", "libembed-amd.js"),
+    ),
+)
+
+# Written next to the widget manager: webpack reads this global to resolve font URLs, so
+# they come from our copy whatever the depth of the page.
+WIDGETS_SETUP_JS = """\
+// Written by tools/vendor_assets.py. Loaded before html-manager/embed-amd.js.
+(function () {
+  var me = document.currentScript;
+  if (me && me.src) {
+    window.__jupyter_widgets_assets_path__ = new URL("html-manager/dist/", me.src).href;
+  }
+})();
+"""
+
+
+class VendorError(RuntimeError):
+    """Vendoring failed; the message says what to do."""
+
+
+def _sri(data: bytes) -> str:
+    return "sha512-" + base64.b64encode(hashlib.sha512(data).digest()).decode()
+
+
+def _caret_ok(version: str, spec: str) -> bool:
+    """True if ``version`` satisfies an npm caret range such as ``^1.0.1`` (major >= 1)."""
+    want = [int(x) for x in spec.lstrip("^").split(".")]
+    have = [int(x) for x in version.split(".")]
+    return have[0] == want[0] and have >= want
+
+
+def expected_manifest() -> dict:
+    """What ``MANIFEST.json`` must say for the vendored copy to count as current."""
+    return {
+        "npm": {p.key: {"name": p.name, "version": p.version, "integrity": p.integrity}
+                for p in NPM_PINS},
+        "viser": {"version": metadata.version("viser")},
+        "widgets_setup_sha256": hashlib.sha256(WIDGETS_SETUP_JS.encode()).hexdigest(),
+    }
+
+
+def is_current(vendor_dir: Path = VENDOR_DIR) -> bool:
+    """True if ``vendor_dir`` holds exactly the pinned assets."""
+    try:
+        found = json.loads((vendor_dir / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return False
+    want = expected_manifest()
+    return all(found.get(k) == v for k, v in want.items())
+
+
+def _check_widget_versions() -> None:
+    import ipywidgets._version as v
+
+    pin = next(p for p in NPM_PINS if p.key == "html-manager")
+    if not _caret_ok(pin.version, v.__html_manager_version__):
+        raise VendorError(
+            f"ipywidgets {v.__version__} wants @jupyter-widgets/html-manager "
+            f"{v.__html_manager_version__}, but tools/vendor_assets.py pins {pin.version}: "
+            "update the pin (name, version and integrity from `npm view`)."
+        )
+
+
+def _npm_pack(pin: NpmPin, dest: Path) -> Path:
+    npm = shutil.which("npm")
+    if npm is None:
+        raise VendorError("npm is needed to vendor the book's JavaScript (install Node.js >= 18).")
+    cmd = [npm, "pack", f"{pin.name}@{pin.version}", "--json", "--silent",
+           "--pack-destination", str(dest)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=dest, timeout=600)
+    if proc.returncode != 0:
+        raise VendorError(f"`{' '.join(cmd)}` failed:\n{proc.stderr.strip()}")
+    info = json.loads(proc.stdout)[0]
+    if info["version"] != pin.version:
+        raise VendorError(f"npm returned {pin.name} {info['version']}, expected {pin.version}")
+    return dest / info["filename"]
+
+
+def _extract(pin: NpmPin, tarball: Path, out: Path) -> int:
+    data = tarball.read_bytes()
+    if _sri(data) != pin.integrity:
+        raise VendorError(
+            f"{pin.name}@{pin.version}: tarball checksum {_sri(data)} does not match the pinned "
+            f"integrity {pin.integrity}"
+        )
+    n = 0
+    with tarfile.open(tarball) as tar:
+        for member in tar.getmembers():
+            rel = member.name.split("/", 1)[1] if "/" in member.name else member.name
+            if not member.isfile() or ".." in Path(rel).parts:
+                continue
+            if not any(rel == k or rel.startswith(k + "/") for k in pin.keep):
+                continue
+            if "LICENSE" not in rel and any(d in "/" + rel for d in pin.drop):
+                continue
+            target = out / pin.key / rel
+            target.parent.mkdir(parents=True, exist_ok=True)
+            with tar.extractfile(member) as src:  # type: ignore[union-attr]
+                target.write_bytes(src.read())
+            n += 1
+    return n
+
+
+def _copy_viser_client(out: Path) -> dict:
+    """Copy viser's single-file client from the installed wheel, checked against its RECORD."""
+    dist = metadata.distribution("viser")
+    record = dist.read_text("RECORD") or ""
+    files = {}
+    for row in csv.reader(record.splitlines()):
+        if row and row[0].startswith("viser/client/build/") and len(row) >= 2 and row[1]:
+            files[row[0]] = row[1]
+    if not files:
+        raise VendorError("the installed viser wheel has no viser/client/build/ files")
+    for rel, digest in files.items():
+        algo, _, b64 = digest.partition("=")
+        src = Path(dist.locate_file(rel))
+        data = src.read_bytes()
+        got = base64.urlsafe_b64encode(hashlib.new(algo, data).digest()).rstrip(b"=").decode()
+        if got != b64:
+            raise VendorError(f"{src}: {algo} does not match the viser wheel's RECORD")
+        target = out / "viser-client" / rel.removeprefix("viser/client/build/")
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_bytes(data)
+    lic = [f for f in (dist.files or []) if f.name.upper().startswith("LICENSE")]
+    if lic:
+        (out / "viser-client" / "LICENSE").write_bytes(Path(dist.locate_file(lic[0])).read_bytes())
+    return {"version": dist.version, "files": len(files)}
+
+
+def vendor(vendor_dir: Path = VENDOR_DIR, log=print) -> None:
+    """Fetch every pinned asset into a fresh folder, then swap it into ``vendor_dir``."""
+    _check_widget_versions()
+    vendor_dir.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix=".vendor-", dir=vendor_dir.parent) as tmp:
+        tmp = Path(tmp)
+        stage, downloads = tmp / "stage", tmp / "downloads"
+        stage.mkdir()
+        downloads.mkdir()
+        for pin in NPM_PINS:
+            n = _extract(pin, _npm_pack(pin, downloads), stage)
+            log(f"vendored {pin.name}@{pin.version} ({n} files, integrity verified)")
+        viser = _copy_viser_client(stage)
+        log(f"vendored viser client {viser['version']} (sha256 verified against the wheel)")
+        (stage / "widgets-setup.js").write_text(WIDGETS_SETUP_JS)
+        manifest = expected_manifest()
+        manifest["licenses"] = {"mathjax": "Apache-2.0", "requirejs": "MIT",
+                                "html-manager": "BSD-3-Clause", "viser": "MIT"}
+        (stage / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")
+        old = tmp / "old"
+        if vendor_dir.exists():
+            os.replace(vendor_dir, old)
+        os.replace(stage, vendor_dir)
+
+
+def ensure_vendored(vendor_dir: Path = VENDOR_DIR, force: bool = False, log=print) -> bool:
+    """Vendor the assets unless they are current. Returns True if anything was fetched."""
+    if not force and is_current(vendor_dir):
+        return False
+    vendor(vendor_dir, log=log)
+    return True
+
+
+# --- Sphinx extension -----------------------------------------------------------------------
+
+
+def _on_config_inited(app, config) -> None:
+    from sphinx.errors import ExtensionError
+    from sphinx.util import logging
+
+    logger = logging.getLogger(__name__)
+    try:
+        ensure_vendored(Path(app.srcdir) / "_vendor", log=logger.info)
+    except VendorError as exc:
+        raise ExtensionError(f"vendoring the book's JavaScript failed: {exc}") from exc
+
+
+def setup(app):
+    # Before sphinx.builders.html validates html_static_path (priority 800).
+    app.connect("config-inited", _on_config_inited, priority=100)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--force", action="store_true", help="fetch even if current")
+    parser.add_argument("--check", action="store_true", help="only check; exit 1 if stale")
+    args = parser.parse_args(argv)
+    if args.check:
+        ok = is_current()
+        print("vendored assets are current" if ok else "vendored assets are missing or stale")
+        return 0 if ok else 1
+    try:
+        if not ensure_vendored(force=args.force):
+            print(f"vendored assets in {VENDOR_DIR} are current")
+    except VendorError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
