@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate
+from ._jit import kernel
 
 __all__ = [
     "forward_kinematics",
@@ -29,6 +30,7 @@ __all__ = [
 ]
 
 
+@kernel
 def forward_kinematics(qi, Li):
     """End-effector pose x^i = [x_ei, y_ei, theta_ei] in the arm's base frame (Section IV).
 
@@ -56,6 +58,7 @@ def forward_kinematics(qi, Li):
     return out
 
 
+@kernel
 def joint_positions(qi, Li):
     """Positions of [base, elbow, wrist, tip] (4, 2) in the arm's own frame, for drawing."""
     q1 = qi[0]
@@ -71,6 +74,7 @@ def joint_positions(qi, Li):
     return out
 
 
+@kernel
 def arm_jacobian(qi, Li):
     """Manipulator Jacobian J_i = d x^i / d q_i (3, 3), Eq. (1)."""
     q1 = qi[0]
@@ -95,6 +99,7 @@ def arm_jacobian(qi, Li):
     return J
 
 
+@kernel
 def arm_jacobian_dot(qi, qdi, Li):
     """Time derivative dJ_i/dt (3, 3) along the joint rates qdi, Eq. (1)/(5)."""
     q1 = qi[0]
@@ -119,6 +124,7 @@ def arm_jacobian_dot(qi, qdi, Li):
     return Jd
 
 
+@kernel
 def inverse_kinematics_kernel(xe, Li, elbow_sign):
     """Closed-form inverse kinematics (kernel, no checks).
 
@@ -192,6 +198,7 @@ def inverse_kinematics(xe, Li, elbow="up"):
     return qi
 
 
+@kernel
 def arm_dynamics_kernel(qi, qdi, beta_i, Li, g):
     """M_i, C_i, G_i of one arm exactly as printed in Eq. (34) (kernel, no checks).
 
@@ -295,6 +302,7 @@ def arm_dynamics(q, qd, beta, lengths, g):
     return arm_dynamics_kernel(q, qd, beta, lengths, g)
 
 
+@kernel
 def arm_regressor(qi, qdi, qdd_eq, qd_eq, Li, g):
     """Regressor Y_i (3, 6) with M_i qdd_eq + C_i(q, qd) qd_eq + G_i = Y_i beta_i, Eq. (6).
 

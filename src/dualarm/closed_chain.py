@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._jit import kernel
+
 from .arm import (
     arm_dynamics_kernel,
     arm_jacobian,
@@ -52,6 +54,7 @@ L_MATRICES = np.array(
 )
 
 
+@kernel
 def object_dynamics(beta0, g):
     """M_0 = diag(m0, m0, I0) and G_0 = [0, m0 g, 0] of the object, Eq. (36); C_0 = 0.
 
@@ -75,6 +78,7 @@ def object_dynamics(beta0, g):
     return M0, G0
 
 
+@kernel
 def object_regressor(pdd_eq, g):
     """Y_0 (3, 2) with M_0 pdd_eq + C_0 pd_eq + G_0 = Y_0 beta_0, Eqs. (6), (36) (C_0 = 0)."""
     Y0 = np.zeros((3, 2))
@@ -84,6 +88,7 @@ def object_regressor(pdd_eq, g):
     return Y0
 
 
+@kernel
 def object_pose_from_arm(i, qi, Li, geom):
     """Phi_i(q_i): the object pose p seen through robot i's grasp, Eq. (5) with Section IV.
 
@@ -102,21 +107,25 @@ def object_pose_from_arm(i, qi, Li, geom):
     return p
 
 
+@kernel
 def grasp_jacobian(i, qi, Li):
     """A_i = L_i J_i (3, 3), pd = A_i qd_i, Eq. (5)."""
     return L_MATRICES[i - 1] @ arm_jacobian(qi, Li)
 
 
+@kernel
 def grasp_jacobian_dot(i, qi, qdi, Li):
     """Adot_i = L_i Jdot_i (3, 3) (L_i constant), Eq. (5)."""
     return L_MATRICES[i - 1] @ arm_jacobian_dot(qi, qdi, Li)
 
 
+@kernel
 def surface_constraint(p, geom):
     """Phi_0(p) = sqrt(x^2 + y^2) - d3 (the circle), Eqs. (8), (37)."""
     return np.sqrt(p[0] * p[0] + p[1] * p[1]) - geom[2]
 
 
+@kernel
 def surface_jacobian(p):
     """J_c(p) = dPhi_0/dp = [cos phi, sin phi, 0] (3,), phi the object's polar angle, (9), (37)."""
     r = np.sqrt(p[0] * p[0] + p[1] * p[1])
@@ -126,6 +135,7 @@ def surface_jacobian(p):
     return Jc
 
 
+@kernel
 def surface_jacobian_dot(p, pd):
     """dJ_c/dt (3,) along pd: d/dt [x/r, y/r] = [y, -x] (y xd - x yd) / r^3."""
     r2 = p[0] * p[0] + p[1] * p[1]
@@ -137,6 +147,7 @@ def surface_jacobian_dot(p, pd):
     return Jcd
 
 
+@kernel
 def constraints(q, lengths, geom):
     """Phi(q) (4,) = [Phi_1(q_1) - Phi_2(q_2); alpha Phi_0(Phi_1) + (1 - alpha) Phi_0(Phi_2)],
     Eq. (14)."""
@@ -149,6 +160,7 @@ def constraints(q, lengths, geom):
     return out
 
 
+@kernel
 def constraint_jacobian(q, lengths, geom):
     """D(q) = dPhi/dq (4, 6), Eq. (13) (the "w" printed in front of it is an OCR slip).
 
@@ -171,6 +183,7 @@ def constraint_jacobian(q, lengths, geom):
     return D
 
 
+@kernel
 def constraint_jacobian_dot(q, qd, lengths, geom):
     """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13))."""
     alpha = geom[3]
@@ -196,11 +209,13 @@ def constraint_jacobian_dot(q, qd, lengths, geom):
     return Dd
 
 
+@kernel
 def constraint_drift(q, qd, lengths, geom):
     """Ddot(q, qd) qd (4,): the velocity-product term of Phi-ddot = D qdd + Ddot qd, (13)-(14)."""
     return constraint_jacobian_dot(q, qd, lengths, geom) @ qd
 
 
+@kernel
 def chain_dynamics(q, qd, beta, lengths, geom):
     """Joint-space M (6, 6), C (6, 6), G (6,) of the closed chain, Eq. (13).
 
@@ -229,6 +244,7 @@ def chain_dynamics(q, qd, beta, lengths, geom):
     return M, C, G
 
 
+@kernel
 def disturbance_torque(q, f1, f2, f0, lengths, geom):
     """Joint-space disturbance f~(q, t) = [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0],
     Eq. (13). f1, f2 (3,) act on the joints of robots 1, 2; f0 (3,) on the object."""
@@ -241,6 +257,7 @@ def disturbance_torque(q, f1, f2, f0, lengths, geom):
     return out
 
 
+@kernel
 def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
     """Y (6, 14) with M qdd_eq + C(q, qd) qd_eq + G = Y beta, Eqs. (15)-(16).
 
@@ -265,6 +282,7 @@ def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
     return Y
 
 
+@kernel
 def internal_force(F1, F2, alpha):
     """f_int = (1 - alpha) F_1 - alpha F_2 (3,), Eq. (10); F_i is what robot i applies to the
     object, in the object (world) frame."""

@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate
+from ._jit import kernel
 from .arm import inverse_kinematics_kernel
 from .closed_chain import (
     chain_dynamics,
@@ -57,6 +58,7 @@ STATUS_MESSAGES = (
 )
 
 
+@kernel
 def constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom):
     """Joint accelerations and constraint forces from the KKT form of (12)-(14) (kernel).
 
@@ -119,6 +121,7 @@ def constrained_accelerations(q, qd, tau, fdist, beta, lengths, geom):
     return constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom)
 
 
+@kernel
 def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
     """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
 
@@ -198,6 +201,7 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
     return q, qd
 
 
+@kernel
 def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_signs):
     """Time derivative of the plant state z = [x, theta, xdot, thetadot] (kernel).
 

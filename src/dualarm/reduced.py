@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._jit import kernel
+
 from .closed_chain import (
     chain_dynamics,
     chain_regressor,
@@ -38,6 +40,7 @@ __all__ = [
 ]
 
 
+@kernel
 def generalized_coordinates(q, lengths, geom):
     """r_p = Psi(q) = [x, theta] (2,) of alpha Phi_1(q_1) + (1 - alpha) Phi_2(q_2), Eq. (17)."""
     alpha = geom[3]
@@ -50,6 +53,7 @@ def generalized_coordinates(q, lengths, geom):
     return out
 
 
+@kernel
 def motion_jacobian(q, lengths, geom):
     """J_p = dPsi/dq (2, 6) = rows x and theta of [alpha A_1, (1 - alpha) A_2], Eq. (17)."""
     alpha = geom[3]
@@ -63,6 +67,7 @@ def motion_jacobian(q, lengths, geom):
     return Jp
 
 
+@kernel
 def motion_jacobian_dot(q, qd, lengths, geom):
     """dJ_p/dt (2, 6) along qd."""
     alpha = geom[3]
@@ -76,6 +81,7 @@ def motion_jacobian_dot(q, qd, lengths, geom):
     return Jpd
 
 
+@kernel
 def transformation_jacobian(q, lengths, geom):
     """J_q = [D; J_p] (6, 6), r-dot = J_q q-dot, Eq. (17)."""
     Jq = np.zeros((6, 6))
@@ -84,6 +90,7 @@ def transformation_jacobian(q, lengths, geom):
     return Jq
 
 
+@kernel
 def transformation_jacobian_dot(q, qd, lengths, geom):
     """Jdot_q = [Ddot; Jdot_p] (6, 6) along qd (used in (19) and (21))."""
     Jqd = np.zeros((6, 6))
@@ -92,6 +99,7 @@ def transformation_jacobian_dot(q, qd, lengths, geom):
     return Jqd
 
 
+@kernel
 def transformation_jacobian_inverse(q, lengths, geom):
     """J_q^{-1} (6, 6) in closed form.
 
@@ -132,6 +140,7 @@ def transformation_jacobian_inverse(q, lengths, geom):
     return Jinv
 
 
+@kernel
 def reduced_dynamics(q, qd, beta, lengths, geom):
     """H, C_r, G_r of the transformed model (18)-(19).
 
@@ -153,11 +162,13 @@ def reduced_dynamics(q, qd, beta, lengths, geom):
     return H, Cr, Gr
 
 
+@kernel
 def reduced_disturbance(q, fdist, lengths, geom):
     """F~(r, t) = J_q^{-T} f~(q, t) (6,), Eq. (19)."""
     return transformation_jacobian_inverse(q, lengths, geom).T @ fdist
 
 
+@kernel
 def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
     """Y_r = J_q^{-T} Y(q, qd, qdd_eq, qd_eq) (6, 14), Eqs. (20)-(21).
 

@@ -1,0 +1,238 @@
+"""Eigenvalue bounds (Properties 1, 4, 7) and the reaching-time bound of Theorem 1, Eqs. (26)-(28).
+
+Two slips of the paper matter here (DESIGN §2, items 6-7):
+
+* Property 4's k_q'' = max(k_1'', k_2'') leaves out the object term alpha A_i^T M_0 A_i, so it is
+  not an upper bound of M. :func:`inertia_bounds` reports it beside the true extreme eigenvalues.
+* The left inequality of (29) must read (1/2) k_r' ||s||^2 <= V, hence (28) must use
+  sqrt(2 / k_r'), not sqrt(2 / k_r''). :func:`reaching_envelope` implements the corrected bound;
+  ``printed=True`` gives (28) as printed, which is already violated at t = 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dualarm.arm import arm_dynamics
+from dualarm.closed_chain import chain_dynamics
+from dualarm.plant import manifold_state
+from dualarm.reduced import reduced_dynamics, transformation_jacobian
+from dualarm.scenario import Scenario, desired_motion
+from dualarm.simulate import SimResult, initial_plant_state
+
+__all__ = [
+    "InertiaBounds",
+    "ReachingBound",
+    "path_configurations",
+    "inertia_bounds",
+    "reaching_time_bound",
+    "reaching_envelope",
+    "measured_reaching_time",
+]
+
+METHODS = ("path", "property7", "paper")
+
+
+@dataclass(frozen=True)
+class InertiaBounds:
+    """Eigenvalue and singular-value extremes over a set of configurations.
+
+    Attributes
+    ----------
+    k_arm_lo, k_arm_hi : ndarray (2,)
+        k_i', k_i'' of Property 1 for robot i = 1, 2 (extreme eigenvalues of M_i), kg m^2.
+    kq_lo_paper, kq_hi_paper : float
+        Property 4 as printed: min(k_1', k_2'), max(k_1'', k_2'').
+    kq_lo, kq_hi : float
+        The true extreme eigenvalues of the chain inertia M(q) of (13).
+    c1, c2 : float
+        max sigma_max(J_q), min sigma_min(J_q) (Property 7).
+    kr_lo_paper, kr_hi_paper : float
+        Property 7 from Property 4 as printed: kq_lo_paper / c1^2, kq_hi_paper / c2^2.
+    kr_lo_prop7, kr_hi_prop7 : float
+        Property 7 from the true M bounds: kq_lo / c1^2, kq_hi / c2^2 (valid, conservative).
+    kr_lo_path, kr_hi_path : float
+        The extreme eigenvalues of H(r) of (19) over the configurations themselves.
+    n : int
+        Number of configurations.
+    """
+
+    k_arm_lo: np.ndarray
+    k_arm_hi: np.ndarray
+    kq_lo_paper: float
+    kq_hi_paper: float
+    kq_lo: float
+    kq_hi: float
+    c1: float
+    c2: float
+    kr_lo_paper: float
+    kr_hi_paper: float
+    kr_lo_prop7: float
+    kr_hi_prop7: float
+    kr_lo_path: float
+    kr_hi_path: float
+    n: int
+
+    def kr(self, method: str = "path") -> tuple[float, float]:
+        """(k_r', k_r'') by ``method`` in {"path", "property7", "paper"}."""
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        suffix = {"path": "path", "property7": "prop7", "paper": "paper"}[method]
+        return getattr(self, f"kr_lo_{suffix}"), getattr(self, f"kr_hi_{suffix}")
+
+
+@dataclass(frozen=True)
+class ReachingBound:
+    """The reaching-time bound of Theorem 1, Eqs. (26)-(27).
+
+    Attributes
+    ----------
+    t_max : float
+        (2 / c3) ln(1 + (c3 / c4) sqrt(V0)), s (26).
+    c3 : float
+        2 lambda_min(R) / k_r'', 1/s (27).
+    c4 : float
+        eps sqrt(2 / k_r'') (27).
+    V0 : float
+        (1/2) s(0)^T H(r(0)) s(0) (27).
+    k_lo, k_hi : float
+        k_r', k_r'' used.
+    s0 : ndarray (6,)
+        s(0).
+    method : str
+        How k_r', k_r'' were obtained.
+    """
+
+    t_max: float
+    c3: float
+    c4: float
+    V0: float
+    k_lo: float
+    k_hi: float
+    s0: np.ndarray
+    method: str
+
+
+def path_configurations(scenario: Scenario, n: int = 121) -> np.ndarray:
+    """Configurations q (n_conf, 6) covering the desired path of (38) and the initial pose.
+
+    The object poses are x on a grid over [min x_d, max x_d] widened to include x(0), and
+    theta = theta_d(x) + {0, dtheta(0)} (the orientation error of the initial condition).
+    """
+    traj = scenario.trajectory
+    geom = scenario.system.geom
+    lengths = scenario.system.lengths
+    dx, dth = (float(v) for v in scenario.initial_error)
+    x0 = -traj.x_amp + dx
+    xs = np.linspace(min(-traj.x_amp, x0), max(traj.x_amp, x0), n)
+    offsets = [0.0] if dth == 0.0 else [0.0, dth]
+    qs = []
+    for x in xs:
+        for off in offsets:
+            th = -np.arcsin(x / geom[2]) + off
+            q, _ = manifold_state(np.array([x, th]), np.zeros(2), lengths, geom, scenario.elbow)
+            qs.append(q)
+    return np.array(qs)
+
+
+def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaBounds:
+    """Properties 1, 4 and 7 evaluated over configurations ``qs`` (default: the desired path).
+
+    Uses the true parameters of ``scenario.system`` (the Lyapunov function of Theorem 1 is built
+    on the true H).
+    """
+    if qs is None:
+        qs = path_configurations(scenario)
+    qs = np.atleast_2d(np.asarray(qs, dtype=float))
+    sys = scenario.system
+    beta, lengths, geom = sys.beta, sys.lengths, sys.geom
+    z = np.zeros(6)
+    arm_lo, arm_hi = np.full(2, np.inf), np.zeros(2)
+    kq_lo, kq_hi, c1, c2, kh_lo, kh_hi = np.inf, 0.0, 0.0, np.inf, np.inf, 0.0
+    for q in qs:
+        for i in range(2):
+            Mi = arm_dynamics(q[3 * i:3 * i + 3], z[:3], beta[2 + 6 * i:8 + 6 * i], lengths[i], geom[4])[0]
+            lam = np.linalg.eigvalsh(Mi)
+            arm_lo[i], arm_hi[i] = min(arm_lo[i], lam[0]), max(arm_hi[i], lam[-1])
+        lam = np.linalg.eigvalsh(chain_dynamics(q, z, beta, lengths, geom)[0])
+        kq_lo, kq_hi = min(kq_lo, lam[0]), max(kq_hi, lam[-1])
+        sv = np.linalg.svd(transformation_jacobian(q, lengths, geom), compute_uv=False)
+        c1, c2 = max(c1, sv[0]), min(c2, sv[-1])
+        lam = np.linalg.eigvalsh(reduced_dynamics(q, z, beta, lengths, geom)[0])
+        kh_lo, kh_hi = min(kh_lo, lam[0]), max(kh_hi, lam[-1])
+    kq_lo_p, kq_hi_p = float(arm_lo.min()), float(arm_hi.max())
+    return InertiaBounds(
+        k_arm_lo=arm_lo, k_arm_hi=arm_hi, kq_lo_paper=kq_lo_p, kq_hi_paper=kq_hi_p,
+        kq_lo=float(kq_lo), kq_hi=float(kq_hi), c1=float(c1), c2=float(c2),
+        kr_lo_paper=kq_lo_p / c1**2, kr_hi_paper=kq_hi_p / c2**2,
+        kr_lo_prop7=float(kq_lo) / c1**2, kr_hi_prop7=float(kq_hi) / c2**2,
+        kr_lo_path=float(kh_lo), kr_hi_path=float(kh_hi), n=len(qs),
+    )
+
+
+def initial_switching_function(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """s(0) of (22) and q(0) for the scenario's initial condition (object at rest, int e_f = 0)."""
+    z0 = initial_plant_state(scenario)
+    geom = scenario.system.geom
+    rpd, rpd_dot, _ = desired_motion(0.0, scenario.trajectory.vector, float(geom[2]))
+    q0, _ = manifold_state(z0[:2], z0[2:4], scenario.system.lengths, geom, scenario.elbow)
+    s0 = np.zeros(6)
+    s0[4:] = (z0[2:4] - rpd_dot) + scenario.gains.Kp_vector * (z0[:2] - rpd)
+    return s0, q0
+
+
+def reaching_time_bound(scenario: Scenario, method: str = "path",
+                        qs: np.ndarray | None = None) -> ReachingBound:
+    """Upper bound t_max of the reaching time, Eqs. (26)-(27), for the scenario's initial error.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    method : {"path", "property7", "paper"}
+        Where k_r', k_r'' come from: the eigenvalues of H over the configurations ("path",
+        default, the tightest valid bound), Property 7 with the true bounds of M ("property7",
+        valid and conservative), or Properties 4 and 7 as printed ("paper"; its k_q'' is not an
+        upper bound of M, so neither is its k_r'').
+    qs : ndarray (n, 6), optional
+        Configurations to take the extremes over; default :func:`path_configurations`.
+    """
+    b = inertia_bounds(scenario, qs)
+    k_lo, k_hi = b.kr(method)
+    g = scenario.gains
+    lam_R = float(np.linalg.eigvalsh(g.R_matrix)[0])
+    c3 = 2.0 * lam_R / k_hi
+    c4 = g.eps * np.sqrt(2.0 / k_hi)
+    s0, q0 = initial_switching_function(scenario)
+    sys = scenario.system
+    H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+    V0 = 0.5 * float(s0 @ H0 @ s0)
+    t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+    return ReachingBound(t_max=float(t_max), c3=float(c3), c4=float(c4), V0=V0, k_lo=float(k_lo),
+                         k_hi=float(k_hi), s0=s0, method=method)
+
+
+def reaching_envelope(t, bound: ReachingBound, printed: bool = False) -> np.ndarray:
+    """Envelope of ||s(t)|| during the reaching phase, Eq. (28), corrected.
+
+    ||s|| <= sqrt(2 / k_r') [ (sqrt(V0) + c4/c3) exp(-(c3/2) t) - c4/c3 ], clipped at 0 for
+    t >= t_max. With ``printed=True`` the factor is sqrt(2 / k_r'') as printed in the paper.
+    """
+    t = np.asarray(t, dtype=float)
+    k = bound.k_hi if printed else bound.k_lo
+    r = bound.c4 / bound.c3
+    env = np.sqrt(2.0 / k) * ((np.sqrt(bound.V0) + r) * np.exp(-0.5 * bound.c3 * t) - r)
+    return np.maximum(env, 0.0)
+
+
+def measured_reaching_time(result: SimResult, Delta: np.ndarray | None = None) -> float:
+    """First sampling instant at which every |s_i| <= Delta_i (the boundary layer is reached).
+
+    ``Delta`` defaults to the scenario's boundary layer. Returns ``inf`` when never reached.
+    """
+    if Delta is None:
+        Delta = result.scenario.gains.Delta_vector
+    inside = np.all(np.abs(result.s) <= np.asarray(Delta), axis=1)
+    idx = np.flatnonzero(inside)
+    return float(result.t[idx[0]]) if idx.size else float("inf")

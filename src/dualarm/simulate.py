@@ -1,0 +1,304 @@
+"""The sampled-data closed loop of Section IV: :func:`simulate` returns a :class:`SimResult`.
+
+How the loop is realised (the paper leaves it open, see DESIGN §3 and the ledger chapter):
+
+* Zero-order hold at the control period ``Ts``. At each sampling instant t_k the controller
+  reads the state (q, q') and the force f(t_k-) measured by the sensor, i.e. the force the plant
+  produced under the previous torque (at t = 0, f_d(0)), and computes tau_k by (33).
+* Inside each interval the plant is integrated by ``substeps`` classical RK4 steps in the
+  k = 2 independent coordinates r_p = (x, theta) and their rates: every stage rebuilds (q, q')
+  on the constraint manifold by inverse kinematics (:func:`dualarm.plant.manifold_state`), so
+  ||Phi(q)|| stays at round-off by construction, and solves the constrained dynamics (12) for q''
+  and the force f (:func:`dualarm.plant.constrained_accelerations`).
+* The integral of e_f = f - f_d in s_f (22) is integrated together with the plant (an analog
+  integrator on the force signal), so it is exact up to the RK4 error.
+* A run stops early, with ``success`` False and a message naming the time and the cause, when the
+  state becomes non-finite, a force exceeds ``scenario.force_limit``, the object leaves the
+  circle (|x| >= d3), an arm cannot reach its grasp, or J_q becomes singular.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dualarm import _validate
+from dualarm._jit import kernel
+from dualarm.closed_chain import constraints
+from dualarm.plant import manifold_state_kernel, reduced_state_derivative
+from dualarm.reduced import transformation_jacobian
+from dualarm.scenario import Scenario, desired_force, desired_motion
+from dualarm.vsc import SAT, SGN, control_torque
+
+__all__ = ["SimResult", "simulate", "scenario_arrays", "STOP_REASONS"]
+
+#: status code -> cause, as reported in :attr:`SimResult.message`
+STOP_REASONS = {
+    0: "completed",
+    1: "the state or the force became non-finite",
+    2: "a force component exceeded force_limit (the force loop diverged)",
+    3: "the object left the circle (|x| reached d3)",
+    4: "an arm can no longer reach its grasp point (inverse kinematics failed)",
+    5: "J_q became singular (condition number above 1e8)",
+}
+
+
+@dataclass(frozen=True)
+class SimResult:
+    """Result of :func:`simulate`, sampled at the control instants t_k (like scipy's OdeResult).
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+        Sampling instants, s.
+    q, qd : ndarray (N, 6)
+        Joint angles (rad) and rates (rad/s), [robot 1; robot 2], each in its own frame.
+    p, p_des : ndarray (N, 3)
+        Object pose [x, y, theta] (m, m, rad) and its desired value (38).
+    f, f_des : ndarray (N, 4)
+        [f_int,x, f_int,y, m_int,z, f_n] (N, N, N m, N): f[k] is the force measured at t_k, the
+        one tau[k] used; f_des is f_d(t_k) of (38).
+    s : ndarray (N, 6)
+        Switching function (22) at t_k.
+    tau : ndarray (N, 6)
+        Joint torques held on [t_k, t_k + Ts), N m.
+    int_ef : ndarray (N, 4)
+        Integral of e_f over [0, t_k], N s.
+    constraint_residual : ndarray (N,)
+        ||Phi(q(t_k))|| of (14).
+    success : bool
+        False when the run stopped early.
+    message : str
+        "completed", or when and why the run stopped.
+    status : int
+        Key of :data:`STOP_REASONS`.
+    scenario : Scenario
+        The inputs.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    p: np.ndarray
+    p_des: np.ndarray
+    f: np.ndarray
+    f_des: np.ndarray
+    s: np.ndarray
+    tau: np.ndarray
+    int_ef: np.ndarray
+    constraint_residual: np.ndarray
+    success: bool
+    message: str
+    status: int
+    scenario: Scenario
+
+    @property
+    def e_p(self) -> np.ndarray:
+        """Tracking errors [e_x, e_theta] (m, rad), (N, 2)."""
+        return (self.p - self.p_des)[:, [0, 2]]
+
+    @property
+    def e_f(self) -> np.ndarray:
+        """Force errors f - f_d, (N, 4)."""
+        return self.f - self.f_des
+
+
+@kernel
+def disturbance_forces(t: float, dist: np.ndarray):
+    """The disturbances of Section IV at time t: f~_1, f~_2 (own frames) and f~_0 (36).
+
+    ``dist`` packs [arm amplitude (3), object amplitude (3), omega, phase 1 (3), phase 2 (3),
+    phase 0 (3)], see :func:`scenario_arrays`.
+    """
+    w = dist[6]
+    f1 = dist[0:3] * np.sin(w * t + dist[7:10])
+    f2 = dist[0:3] * np.sin(w * t + dist[10:13])
+    f0 = dist[3:6] * np.sin(w * t + dist[13:16])
+    return f1, f2, f0
+
+
+@kernel
+def plant_rates(t: float, z: np.ndarray, tau: np.ndarray, beta: np.ndarray, lengths: np.ndarray,
+                geom: np.ndarray, elbow: np.ndarray, dist: np.ndarray, traj: np.ndarray):
+    """Time derivative of the plant state z = [x, theta, x', theta', int e_f (4)].
+
+    The first four rates come from :func:`dualarm.plant.reduced_state_derivative` (the
+    constrained dynamics (12) solved on the manifold); the last four are e_f = f - f_d (38).
+
+    Returns
+    -------
+    dz : ndarray (8,)
+    f : ndarray (4,)
+        The constraint force at this state under torque ``tau``.
+    status : int
+        0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
+    """
+    f1, f2, f0 = disturbance_forces(t, dist)
+    zdot, _, _, _, f, status = reduced_state_derivative(z[0:4], tau, f1, f2, f0, beta, lengths,
+                                                       geom, elbow)
+    dz = np.zeros(8)
+    dz[0:4] = zdot
+    dz[4:8] = f - desired_force(t, traj)
+    return dz, f, status
+
+
+@kernel
+def _rk4_interval(t: float, z: np.ndarray, tau: np.ndarray, Ts: float, substeps: int,
+                  beta: np.ndarray, lengths: np.ndarray, geom: np.ndarray, elbow: np.ndarray,
+                  dist: np.ndarray, traj: np.ndarray):
+    """Classical RK4 over one hold interval [t, t + Ts] with the torque held (zero-order hold)."""
+    h = Ts / substeps
+    for j in range(substeps):
+        tj = t + j * h
+        k1, _, st1 = plant_rates(tj, z, tau, beta, lengths, geom, elbow, dist, traj)
+        k2, _, st2 = plant_rates(tj + 0.5 * h, z + 0.5 * h * k1, tau, beta, lengths, geom, elbow,
+                                 dist, traj)
+        k3, _, st3 = plant_rates(tj + 0.5 * h, z + 0.5 * h * k2, tau, beta, lengths, geom, elbow,
+                                 dist, traj)
+        k4, _, st4 = plant_rates(tj + h, z + h * k3, tau, beta, lengths, geom, elbow, dist, traj)
+        status = max(st1, st2, st3, st4)
+        if status != 0:
+            return z, status
+        z = z + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+    return z, 0
+
+
+@kernel
+def _closed_loop(z0: np.ndarray, n: int, Ts: float, substeps: int, beta: np.ndarray,
+                 beta_hat: np.ndarray, delta_beta: np.ndarray, df_arm: np.ndarray,
+                 df_obj: np.ndarray, lengths: np.ndarray, geom: np.ndarray, elbow: np.ndarray,
+                 dist: np.ndarray, traj: np.ndarray, R: np.ndarray, eps: float, Delta: np.ndarray,
+                 Kf: np.ndarray, Kp: np.ndarray, mode: int, force_limit: float, out: np.ndarray):
+    """Run the sampled-data loop for n samples; write row k of ``out`` at t_k.
+
+    Row layout of ``out`` (width 48): t, q (6), qd (6), p (3), p_des (3), f (4), f_des (4), s (6),
+    tau (6), int_ef (4), ||Phi|| (1), [4 spare]. Returns (number of rows written, status).
+    """
+    d3 = geom[2]
+    z = z0.copy()
+    f_meas = desired_force(0.0, traj)
+    for k in range(n):
+        t = k * Ts
+        q, qd, st = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow)
+        if st != 0:
+            return k, 3 if st == 1 else 4
+        Jq = transformation_jacobian(q, lengths, geom)
+        if np.linalg.cond(Jq) > 1e8:
+            return k, 5
+        rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
+        fd = desired_force(t, traj)
+        tau, s = control_torque(q, qd, z[0:2], z[2:4], f_meas, z[4:8], rpd, rpd_dot, rpd_ddot,
+                                fd, beta_hat, delta_beta, df_arm, df_obj, lengths, geom, R, eps,
+                                Delta, Kf, Kp, mode)
+        row = out[k]
+        row[0] = t
+        row[1:7] = q
+        row[7:13] = qd
+        row[13] = z[0]
+        row[14] = np.sqrt(max(d3 * d3 - z[0] * z[0], 0.0))
+        row[15] = z[1]
+        row[16] = rpd[0]
+        row[17] = np.sqrt(d3 * d3 - rpd[0] * rpd[0])
+        row[18] = rpd[1]
+        row[19:23] = f_meas
+        row[23:27] = fd
+        row[27:33] = s
+        row[33:39] = tau
+        row[39:43] = z[4:8]
+        row[43] = np.sqrt(np.sum(constraints(q, lengths, geom) ** 2))
+        if not np.all(np.isfinite(row[:44])):
+            return k + 1, 1
+        if k == n - 1:
+            break
+        z, st = _rk4_interval(t, z, tau, Ts, substeps, beta, lengths, geom, elbow, dist, traj)
+        if st != 0:
+            return k + 1, 3 if st == 1 else 4
+        if not np.all(np.isfinite(z)):
+            return k + 1, 1
+        if abs(z[0]) >= d3:
+            return k + 1, 3
+        _, f_meas, st = plant_rates(t + Ts, z, tau, beta, lengths, geom, elbow, dist, traj)
+        if st != 0:
+            return k + 1, 3 if st == 1 else 4
+        if not np.all(np.isfinite(f_meas)):
+            return k + 1, 1
+        if np.max(np.abs(f_meas)) > force_limit:
+            return k + 1, 2
+    return n, 0
+
+
+def scenario_arrays(scenario: Scenario) -> dict:
+    """The plain arrays the kernels take, built from a :class:`Scenario`."""
+    sys, unc, dist, g = scenario.system, scenario.uncertainty, scenario.disturbances, scenario.gains
+    return dict(
+        beta=sys.beta,
+        beta_hat=unc.beta_hat,
+        delta_beta=unc.delta_beta,
+        df_arm=np.asarray(unc.delta_f_arm, dtype=float),
+        df_obj=np.asarray(unc.delta_f_object, dtype=float),
+        lengths=np.ascontiguousarray(sys.lengths, dtype=float),
+        geom=sys.geom,
+        elbow=_validate.elbow_signs(scenario.elbow, "elbow", 2),
+        dist=np.concatenate([dist.arm_amplitude, dist.object_amplitude, [dist.omega],
+                             dist.arm1_phase, dist.arm2_phase, dist.object_phase]).astype(float),
+        traj=scenario.trajectory.vector,
+        R=np.ascontiguousarray(g.R_matrix),
+        eps=float(g.eps),
+        Delta=g.Delta_vector,
+        Kf=g.Kf_vector,
+        Kp=g.Kp_vector,
+        mode=SAT if g.switching == "sat" else SGN,
+    )
+
+
+def initial_plant_state(scenario: Scenario) -> np.ndarray:
+    """z(0) = [x(0), theta(0), 0, 0, 0, 0, 0, 0]: the object at rest at r_pd(0) + initial_error."""
+    a = scenario_arrays(scenario)
+    rpd, _, _ = desired_motion(0.0, a["traj"], float(a["geom"][2]))
+    z0 = np.zeros(8)
+    z0[0:2] = rpd + np.asarray(scenario.initial_error, dtype=float)
+    return z0
+
+
+def simulate(scenario: Scenario, t_final: float) -> SimResult:
+    """Simulate the sampled-data VSC loop of Section IV from t = 0 to ``t_final``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Plant, controller knowledge, gains, trajectories and the control period; see
+        :func:`dualarm.paper_scenario`.
+    t_final : float
+        Final time, s, > 0. The result holds the samples t_k = k Ts, k = 0 .. round(t_final/Ts).
+
+    Returns
+    -------
+    SimResult
+        With ``success`` False and a message giving the time and the cause when the run diverged.
+    """
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
+    t_final = _validate.real(t_final, "t_final", lo=0.0, lo_open=True)
+    Ts = scenario.Ts
+    n = int(round(t_final / Ts)) + 1
+    a = scenario_arrays(scenario)
+    z0 = initial_plant_state(scenario)
+    out = np.zeros((n, 48))
+    rows, status = _closed_loop(z0, n, Ts, scenario.substeps, a["beta"], a["beta_hat"],
+                                a["delta_beta"], a["df_arm"], a["df_obj"], a["lengths"], a["geom"],
+                                a["elbow"], a["dist"], a["traj"], a["R"], a["eps"], a["Delta"], a["Kf"],
+                                a["Kp"], a["mode"], float(scenario.force_limit), out)
+    out = out[:rows]
+    if status == 0:
+        message = "completed"
+    else:
+        t_stop = rows * Ts if rows < n else (n - 1) * Ts
+        message = f"stopped at t = {t_stop:.4f} s: {STOP_REASONS[status]}"
+    return SimResult(
+        t=out[:, 0].copy(), q=out[:, 1:7].copy(), qd=out[:, 7:13].copy(),
+        p=out[:, 13:16].copy(), p_des=out[:, 16:19].copy(), f=out[:, 19:23].copy(),
+        f_des=out[:, 23:27].copy(), s=out[:, 27:33].copy(), tau=out[:, 33:39].copy(),
+        int_ef=out[:, 39:43].copy(), constraint_residual=out[:, 43].copy(),
+        success=status == 0, message=message, status=int(status), scenario=scenario,
+    )

@@ -1,0 +1,171 @@
+"""The variable structure controller of Theorem 1: Eqs. (22)-(25) and its joint-space form (33).
+
+Ordering (DESIGN §1): s = [s_f (f_int,x, f_int,y, m_int,z, f_n); s_p (x, theta)], r = [r_f; r_p].
+Every function here is a model kernel (compiled with numba when available, see
+:mod:`dualarm._jit`); :func:`control_torque` puts them together in the order of the paper.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dualarm._jit import kernel
+from dualarm.closed_chain import grasp_jacobian
+from dualarm.reduced import reduced_regressor, transformation_jacobian
+
+__all__ = [
+    "SAT",
+    "SGN",
+    "switching_function",
+    "equivalent_velocities",
+    "switching_term",
+    "disturbance_bound",
+    "uncertainty_bound",
+    "control_torque",
+]
+
+SAT = 0  #: boundary-layer switching sat(s_i / Delta_i)
+SGN = 1  #: ideal switching sgn(s_i)
+
+
+@kernel
+def switching_function(int_ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray,
+                       Kf: np.ndarray, Kp: np.ndarray) -> np.ndarray:
+    """Switching function s = [s_f; s_p], Eq. (22).
+
+    Parameters
+    ----------
+    int_ef : ndarray (4,)
+        Integral of the force error e_f = f - f_d over [0, t], N s.
+    ep, ep_dot : ndarray (2,)
+        Motion error e_p = r_p - r_pd (m, rad) and its rate.
+    Kf : ndarray (4,)
+        Diagonal of K_f.
+    Kp : ndarray (2,)
+        Diagonal of K_p.
+
+    Returns
+    -------
+    s : ndarray (6,)
+        s_f = K_f int e_f, s_p = e_p' + K_p e_p.
+    """
+    s = np.empty(6)
+    s[:4] = Kf * int_ef
+    s[4:] = ep_dot + Kp * ep
+    return s
+
+
+@kernel
+def equivalent_velocities(int_ef: np.ndarray, ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray,
+                          rpd_dot: np.ndarray, rpd_ddot: np.ndarray, Kf: np.ndarray,
+                          Kp: np.ndarray):
+    """Equivalent velocity and acceleration r_eq', r_eq'' of Theorem 1, Eq. (24).
+
+    r_eq' = [-K_f int e_f; r_pd' - K_p e_p],  r_eq'' = [-K_f e_f; r_pd'' - K_p e_p'].
+    With r_f' = 0 on the constraint manifold, r' - r_eq' = s exactly.
+
+    Returns
+    -------
+    rd_eq, rdd_eq : ndarray (6,)
+    """
+    rd_eq = np.empty(6)
+    rdd_eq = np.empty(6)
+    rd_eq[:4] = -Kf * int_ef
+    rd_eq[4:] = rpd_dot - Kp * ep
+    rdd_eq[:4] = -Kf * ef
+    rdd_eq[4:] = rpd_ddot - Kp * ep_dot
+    return rd_eq, rdd_eq
+
+
+@kernel
+def switching_term(s: np.ndarray, Delta: np.ndarray, mode: int) -> np.ndarray:
+    """sgn(s) of (24)-(25), or its boundary-layer replacement sat(s_i / Delta_i) (Section III, end).
+
+    Parameters
+    ----------
+    s : ndarray (6,)
+    Delta : ndarray (6,)
+        Boundary-layer thicknesses (unused when ``mode == SGN``).
+    mode : int
+        :data:`SAT` or :data:`SGN`.
+    """
+    out = np.empty(s.shape[0])
+    for i in range(s.shape[0]):
+        if mode == SGN:
+            out[i] = np.sign(s[i])
+        else:
+            out[i] = min(1.0, max(-1.0, s[i] / Delta[i]))
+    return out
+
+
+@kernel
+def disturbance_bound(q: np.ndarray, lengths: np.ndarray, alpha: float, df_arm: np.ndarray,
+                      df_obj: np.ndarray) -> np.ndarray:
+    """Joint-space disturbance bound delta f-bar, Eq. (25).
+
+    delta f-bar = [delta f_1 + alpha |A_1^T| delta f_0; delta f_2 + (1 - alpha) |A_2^T| delta f_0].
+
+    Parameters
+    ----------
+    q : ndarray (6,)
+    lengths : ndarray (2, 3)
+    alpha : float
+        Load-sharing weight of (10).
+    df_arm : ndarray (3,)
+        Bound delta f~_i of each robot's disturbance (both robots alike, Section IV).
+    df_obj : ndarray (3,)
+        Bound delta f~_0 of the object's disturbance.
+    """
+    A1 = grasp_jacobian(1, q[:3], lengths[0])
+    A2 = grasp_jacobian(2, q[3:], lengths[1])
+    out = np.empty(6)
+    out[:3] = df_arm + alpha * (np.abs(A1.T) @ df_obj)
+    out[3:] = df_arm + (1.0 - alpha) * (np.abs(A2.T) @ df_obj)
+    return out
+
+
+@kernel
+def uncertainty_bound(Y_r: np.ndarray, Jq_inv: np.ndarray, delta_beta: np.ndarray,
+                      dfbar: np.ndarray) -> np.ndarray:
+    """delta T = |Y(r, r', r_eq'', r_eq')| delta beta + |J_q^{-T}| delta f-bar, Eq. (25)."""
+    return np.abs(Y_r) @ delta_beta + np.abs(Jq_inv.T) @ dfbar
+
+
+@kernel
+def control_torque(q: np.ndarray, qd: np.ndarray, rp: np.ndarray, rp_dot: np.ndarray,
+                   f_meas: np.ndarray, int_ef: np.ndarray, rpd: np.ndarray, rpd_dot: np.ndarray,
+                   rpd_ddot: np.ndarray, fd: np.ndarray, beta_hat: np.ndarray,
+                   delta_beta: np.ndarray, df_arm: np.ndarray, df_obj: np.ndarray,
+                   lengths: np.ndarray, geom: np.ndarray, R: np.ndarray, eps: float,
+                   Delta: np.ndarray, Kf: np.ndarray, Kp: np.ndarray, mode: int):
+    """The VSC law (24) applied in joint space as (33).
+
+    T = Y(r, r', r_eq'', r_eq') beta_hat - R s - T_d - eps sgn(s) + B f   (24)
+    tau = J_q^T T = Y(q, q', q_eq'', q_eq') beta_hat - J_q^T [R s + eps sgn(s) + T_d - B f]   (33)
+
+    with T_d = delta T .* sgn(s) (25); with ``mode == SAT`` every sgn(s_i) is sat(s_i / Delta_i).
+    ``f_meas`` is the force measured at the sampling instant; it enters both "+ B f" and
+    e_f = f - f_d in r_eq'' (this is the sampled force loop, see :mod:`dualarm.forceloop`).
+
+    Returns
+    -------
+    tau : ndarray (6,)
+        Joint torques [robot 1; robot 2], N m.
+    s : ndarray (6,)
+        The switching function (22) at this instant.
+    """
+    ef = f_meas - fd
+    ep = rp - rpd
+    ep_dot = rp_dot - rpd_dot
+    s = switching_function(int_ef, ep, ep_dot, Kf, Kp)
+    rd_eq, rdd_eq = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp)
+    Y_r, qdd_eq, qd_eq = reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom)
+    Jq = transformation_jacobian(q, lengths, geom)
+    Jq_inv = np.linalg.inv(Jq)
+    dfbar = disturbance_bound(q, lengths, geom[3], df_arm, df_obj)
+    dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
+    sw = switching_term(s, Delta, mode)
+    T = Y_r @ beta_hat - R @ s - dT * sw - eps * sw
+    T[:4] += f_meas  # + B f, B = [I_4, 0]^T
+    tau = Jq.T @ T
+    return tau, s
