@@ -29,6 +29,10 @@ __all__ = [
     "arm_regressor",
 ]
 
+#: Slack in cos q2 for the reach test of the inverse kinematics (round-off of the FK of a
+#: stretched or folded arm).
+IK_SLACK = 1e-12
+
 
 @kernel
 def forward_kinematics(qi, Li):
@@ -147,14 +151,16 @@ def inverse_kinematics_kernel(xe, Li, elbow_sign):
     qi : ndarray (3,)
         Joint angles (zeros when unreachable).
     ok : bool
-        False when the wrist is out of the annulus |L1 - L2| <= |w| <= L1 + L2.
+        False when the wrist is out of the annulus |L1 - L2| <= |w| <= L1 + L2 (a slack of
+        IK_SLACK in cos q2 admits the stretched and folded poses that FK returns up to round-off).
     """
     qi = np.zeros(3)
     wx = xe[0] - Li[2] * np.cos(xe[2])
     wy = xe[1] - Li[2] * np.sin(xe[2])
     c2 = (wx * wx + wy * wy - Li[0] * Li[0] - Li[1] * Li[1]) / (2.0 * Li[0] * Li[1])
-    if not (c2 >= -1.0 and c2 <= 1.0):
+    if not (c2 >= -1.0 - IK_SLACK and c2 <= 1.0 + IK_SLACK):
         return qi, False
+    c2 = min(1.0, max(-1.0, c2))  # a fully stretched/folded arm, up to round-off
     s2 = elbow_sign * np.sqrt(1.0 - c2 * c2)
     qi[1] = np.arctan2(s2, c2)
     qi[0] = np.arctan2(wy, wx) - np.arctan2(Li[1] * s2, Li[0] + Li[1] * c2)
@@ -335,12 +341,12 @@ def arm_regressor(qi, qdi, qdd_eq, qd_eq, Li, g):
     Y = np.zeros((3, 6))
     # beta_1: M11 only
     Y[0, 0] = a1
-    # beta_2: M11, M12, M21, M22
-    Y[0, 1] = a1 + a2
+    # beta_2: M12, M21, M22
+    Y[0, 1] = a2
     Y[1, 1] = a1 + a2
-    # beta_3: every entry of M
-    Y[0, 2] = a1 + a2 + a3
-    Y[1, 2] = a1 + a2 + a3
+    # beta_3: M13, M23, M31, M32, M33
+    Y[0, 2] = a3
+    Y[1, 2] = a3
     Y[2, 2] = a1 + a2 + a3
     # beta_4: gravity of link 1
     Y[0, 3] = g * c1
