@@ -8,8 +8,11 @@ There is no second hand-written copy of the model.
 
 from __future__ import annotations
 
+import hashlib
 import os
+import sys
 from collections.abc import Callable
+from pathlib import Path
 from typing import TypeVar
 
 F = TypeVar("F", bound=Callable)
@@ -20,6 +23,29 @@ except ImportError:  # pragma: no cover
     _numba = None
 
 JIT_ENABLED: bool = _numba is not None and os.environ.get("DUALARM_NO_JIT", "0") != "1"
+
+
+def _source_digest() -> str:
+    """A digest of every module of the package (and of the numba and Python versions).
+
+    numba's own cache is keyed on each function's file only: a cached caller would keep an old
+    copy of a callee edited in another module. Keying the cache folder on the whole package
+    makes any edit recompile everything, once.
+    """
+    h = hashlib.sha256()
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    h.update(f"{getattr(_numba, '__version__', '')} {sys.version}".encode())
+    return h.hexdigest()[:16]
+
+
+#: Where compiled kernels are cached (``DUALARM_CACHE_DIR`` overrides the parent folder).
+CACHE_DIR: Path | None = None
+if JIT_ENABLED:
+    _root = Path(os.environ.get("DUALARM_CACHE_DIR", Path.home() / ".cache" / "dualarm"))
+    CACHE_DIR = _root / f"numba-{_source_digest()}"
+    _numba.config.CACHE_DIR = str(CACHE_DIR)
 
 
 def kernel(fn: F) -> F:
