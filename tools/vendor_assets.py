@@ -126,8 +126,10 @@ def _caret_ok(version: str, spec: str) -> bool:
 def expected_manifest() -> dict:
     """What ``MANIFEST.json`` must say for the vendored copy to count as current."""
     return {
-        "npm": {p.key: {"name": p.name, "version": p.version, "integrity": p.integrity}
-                for p in NPM_PINS},
+        "npm": {
+            p.key: {"name": p.name, "version": p.version, "integrity": p.integrity}
+            for p in NPM_PINS
+        },
         "viser": {"version": metadata.version("viser")},
         "widgets_setup_sha256": hashlib.sha256(WIDGETS_SETUP_JS.encode()).hexdigest(),
     }
@@ -159,8 +161,15 @@ def _npm_pack(pin: NpmPin, dest: Path) -> Path:
     npm = shutil.which("npm")
     if npm is None:
         raise VendorError("npm is needed to vendor the book's JavaScript (install Node.js >= 18).")
-    cmd = [npm, "pack", f"{pin.name}@{pin.version}", "--json", "--silent",
-           "--pack-destination", str(dest)]
+    cmd = [
+        npm,
+        "pack",
+        f"{pin.name}@{pin.version}",
+        "--json",
+        "--silent",
+        "--pack-destination",
+        str(dest),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=dest, timeout=600)
     if proc.returncode != 0:
         raise VendorError(f"`{' '.join(cmd)}` failed:\n{proc.stderr.strip()}")
@@ -237,8 +246,12 @@ def vendor(vendor_dir: Path = VENDOR_DIR, log=print) -> None:
         log(f"vendored viser client {viser['version']} (sha256 verified against the wheel)")
         (stage / "widgets-setup.js").write_text(WIDGETS_SETUP_JS)
         manifest = expected_manifest()
-        manifest["licenses"] = {"mathjax": "Apache-2.0", "requirejs": "MIT",
-                                "html-manager": "BSD-3-Clause", "viser": "MIT"}
+        manifest["licenses"] = {
+            "mathjax": "Apache-2.0",
+            "requirejs": "MIT",
+            "html-manager": "BSD-3-Clause",
+            "viser": "MIT",
+        }
         (stage / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")
         old = tmp / "old"
         if vendor_dir.exists():

@@ -1,0 +1,107 @@
+# Jupyter Book 1 configuration (jupyter-book>=1.0.4,<2). Build: jupyter-book build .
+title: "dualarm: VSC coordinated control of two arms"
+author: the dualarm authors
+copyright: "2026, the dualarm authors"
+logo: ""
+
+# Only the chapters listed in _toc.yml are built; the rest of the tree is excluded explicitly
+# too, so that Sphinx does not even walk it (a .venv/ holds thousands of .md files).
+only_build_toc_files: true
+exclude_patterns:
+  - _build
+  - _vendor
+  - .venv
+  - venv
+  - .git
+  - .ci
+  - .jupyter
+  - .pytest_cache
+  - .hypothesis
+  - .ruff_cache
+  - "**/.ipynb_checkpoints"
+  - "**.egg-info"
+  - node_modules
+  - src
+  - tests
+  - tools
+  - benchmarks
+  - docs
+  - README.md
+  - CONTRIBUTING.md
+
+execute:
+  # Always execute: a cached result could hide a library change that breaks a chapter.
+  execute_notebooks: force
+  # Per cell, seconds. A failing or timed-out cell is a warning (the traceback lands in
+  # _build/html/reports/), which `-W` turns into a failed build.
+  timeout: 600
+  raise_on_error: false
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - substitution
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  favicon: book/images/favicon.svg
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+  extra_footer: "Reproduces B. Yao, W. B. Gao, S. P. Chan and M. Cheng (1992). Works offline."
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  # tools/vendor_assets.py: a Sphinx extension that vendors MathJax, RequireJS, the ipywidgets
+  # manager and the viser client into _vendor/ before the build (no-op when current).
+  local_extensions:
+    vendor_assets: tools/
+  config:
+    # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
+    # a console error) and intersphinx (it would fetch inventories from the network), plus
+    # sphinxcontrib.bibtex and the vendoring extension.
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_external_toc
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx_comments
+      - sphinxcontrib.bibtex
+      - vendor_assets
+    bibtex_reference_style: author_year
+    # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
+    # page. Everything below lands in _build/html/_static/.
+    html_static_path: [_vendor]
+    mathjax_path: mathjax/es5/tex-chtml.js
+    nb_ipywidgets_js:
+      widgets-setup.js: {}
+      requirejs/require.js: {}
+      html-manager/dist/embed-amd.js:
+        # Where the manager would fetch widget modules it does not bundle: a local path, so
+        # that a missing module is a visible 404 on 127.0.0.1, never a request to the network.
+        data-jupyter-widgets-cdn: "_static/widgets-cdn-disabled/"
+    html_context:
+      default_mode: light
+    html_theme_options:
+      use_download_button: true
+      use_fullscreen_button: true
+      home_page_in_toc: true
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"
+    suppress_warnings: ["myst.domains"]

@@ -1,0 +1,145 @@
+"""pytest plugin: every book chapter (a MyST Markdown notebook under book/) is a test.
+
+Each ``book/*.md`` file with a Jupyter kernelspec in its front matter is read with jupytext and
+executed cell by cell with nbclient in a fresh kernel, with the chapter's folder as the working
+directory (as ``jupyter-book build`` does). A cell that raises, or runs longer than the per-cell
+timeout, fails the test; the report names the chapter file, the cell (its number among all
+cells and among the code cells, and its line in the .md file) and shows its source and the
+traceback.
+
+Options::
+
+    pytest book/01_problem.md               # one chapter
+    pytest --nb-cell-timeout 120            # seconds per cell (default 600)
+    pytest -m "not notebook"                # skip the chapters
+
+This file sits at the repository root so that its collection hook sees ``book/``.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+NB_DIR = "book"
+DEFAULT_CELL_TIMEOUT = 600.0
+_CODE_CELL = re.compile(r"^```+\s*\{code-cell\}")
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    group = parser.getgroup("book", "book chapters as tests")
+    group.addoption(
+        "--nb-cell-timeout",
+        type=float,
+        default=None,
+        help=f"seconds each chapter cell may run (default {DEFAULT_CELL_TIMEOUT:g})",
+    )
+    parser.addini("nb_cell_timeout", "seconds each chapter cell may run", default=None)
+
+
+def _is_chapter(path: Path) -> bool:
+    if path.suffix != ".md" or path.parent.name != NB_DIR:
+        return False
+    head = path.read_text(encoding="utf-8")[:2000]
+    return head.startswith("---") and "kernelspec:" in head
+
+
+def pytest_collect_file(file_path: Path, parent: pytest.Collector):
+    if _is_chapter(file_path):
+        return ChapterFile.from_parent(parent, path=file_path)
+    return None
+
+
+class ChapterFile(pytest.File):
+    def collect(self):
+        yield ChapterItem.from_parent(self, name="execute")
+
+
+class ChapterCellError(Exception):
+    """A chapter cell failed; ``str()`` is the full report."""
+
+
+class ChapterItem(pytest.Item):
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.add_marker(pytest.mark.notebook)
+
+    def _timeout(self) -> float:
+        cfg = self.config
+        value = cfg.getoption("nb_cell_timeout") or cfg.getini("nb_cell_timeout")
+        return float(value) if value else DEFAULT_CELL_TIMEOUT
+
+    def _cell_lines(self) -> list[int]:
+        """1-based line numbers of the code-cell fences in the .md file, in order."""
+        lines = self.path.read_text(encoding="utf-8").splitlines()
+        return [i + 1 for i, line in enumerate(lines) if _CODE_CELL.match(line)]
+
+    def runtest(self) -> None:
+        import jupytext
+        from nbclient import NotebookClient
+        from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
+
+        nb = jupytext.read(self.path)
+        timeout = self._timeout()
+        client = NotebookClient(
+            nb,
+            timeout=timeout,
+            kernel_name=nb.metadata.get("kernelspec", {}).get("name", "python3"),
+            resources={"metadata": {"path": str(self.path.parent)}},
+            allow_errors=False,
+        )
+        fences = self._cell_lines()
+        with client.setup_kernel():
+            code_index = 0
+            for index, cell in enumerate(nb.cells):
+                if cell.cell_type != "code":
+                    continue
+                code_index += 1
+                try:
+                    client.execute_cell(cell, index)
+                except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
+                    line = fences[code_index - 1] if code_index <= len(fences) else "?"
+                    if isinstance(exc, CellTimeoutError):
+                        what = f"timed out after {timeout:g} s (--nb-cell-timeout)"
+                    elif isinstance(exc, DeadKernelError):
+                        what = "killed the kernel"
+                    else:
+                        what = "raised an exception"
+                    detail = (
+                        str(exc)
+                        if not isinstance(exc, CellExecutionError)
+                        else (_strip_ansi("\n".join(_error_output(cell)) or str(exc)))
+                    )
+                    raise ChapterCellError(
+                        f"{self._relpath()}: cell {index + 1} (code cell {code_index}, "
+                        f"line {line}) {what}\n"
+                        f"--- source ---\n{cell.source}\n--- error ---\n{detail}"
+                    ) from None
+
+    def _relpath(self) -> str:
+        try:
+            return str(self.path.relative_to(self.config.rootpath))
+        except ValueError:
+            return str(self.path)
+
+    def repr_failure(self, excinfo, style=None):
+        if isinstance(excinfo.value, ChapterCellError):
+            return str(excinfo.value)
+        return super().repr_failure(excinfo)
+
+    def reportinfo(self):
+        return self.path, 0, f"chapter {self._relpath()}"
+
+
+def _error_output(cell) -> list[str]:
+    out = []
+    for o in cell.get("outputs", []):
+        if o.get("output_type") == "error":
+            out.extend(o.get("traceback", []) or [f"{o.get('ename')}: {o.get('evalue')}"])
+    return out
+
+
+def _strip_ansi(text: str) -> str:
+    return re.sub(r"\x1b\[[0-9;]*[A-Za-z]", "", text)
