@@ -1,8 +1,27 @@
 """dualarm: an executable companion to Yao, Gao, Chan and Cheng (1992),
-"VSC coordinated control of two manipulator arms in the presence of environmental constraints"."""
+"VSC coordinated control of two manipulator arms in the presence of environmental constraints".
+
+The public names used from outside (kept stable): :func:`arm_dynamics` (Eq. (34) for one arm),
+:func:`paper_scenario`, :func:`simulate` and :class:`SimResult` (Section IV), and
+:func:`reaching_time_bound` (Eqs. (26)-(27)).
+"""
 
 __version__ = "0.1.0"
 
 from .arm import arm_dynamics
+from .bounds import ReachingBound, reaching_time_bound
+from .scenario import DesiredTrajectory, Gains, Scenario, paper_scenario
+from .simulate import SimResult, simulate
 
-__all__ = ["arm_dynamics", "__version__"]
+__all__ = [
+    "arm_dynamics",
+    "paper_scenario",
+    "Scenario",
+    "Gains",
+    "DesiredTrajectory",
+    "simulate",
+    "SimResult",
+    "reaching_time_bound",
+    "ReachingBound",
+    "__version__",
+]

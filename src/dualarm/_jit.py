@@ -49,7 +49,7 @@ if JIT_ENABLED:
 
 
 def kernel(fn: F) -> F:
-    """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it as is."""
+    """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it."""
     if not JIT_ENABLED:
         return fn
     return _numba.njit(cache=True)(fn)  # type: ignore[return-value]

@@ -153,7 +153,9 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
     kq_lo, kq_hi, c1, c2, kh_lo, kh_hi = np.inf, 0.0, 0.0, np.inf, np.inf, 0.0
     for q in qs:
         for i in range(2):
-            Mi = arm_dynamics(q[3 * i:3 * i + 3], z[:3], beta[2 + 6 * i:8 + 6 * i], lengths[i], geom[4])[0]
+            Mi = arm_dynamics(
+                q[3 * i : 3 * i + 3], z[:3], beta[2 + 6 * i : 8 + 6 * i], lengths[i], geom[4]
+            )[0]
             lam = np.linalg.eigvalsh(Mi)
             arm_lo[i], arm_hi[i] = min(arm_lo[i], lam[0]), max(arm_hi[i], lam[-1])
         lam = np.linalg.eigvalsh(chain_dynamics(q, z, beta, lengths, geom)[0])
@@ -164,11 +166,21 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
         kh_lo, kh_hi = min(kh_lo, lam[0]), max(kh_hi, lam[-1])
     kq_lo_p, kq_hi_p = float(arm_lo.min()), float(arm_hi.max())
     return InertiaBounds(
-        k_arm_lo=arm_lo, k_arm_hi=arm_hi, kq_lo_paper=kq_lo_p, kq_hi_paper=kq_hi_p,
-        kq_lo=float(kq_lo), kq_hi=float(kq_hi), c1=float(c1), c2=float(c2),
-        kr_lo_paper=kq_lo_p / c1**2, kr_hi_paper=kq_hi_p / c2**2,
-        kr_lo_prop7=float(kq_lo) / c1**2, kr_hi_prop7=float(kq_hi) / c2**2,
-        kr_lo_path=float(kh_lo), kr_hi_path=float(kh_hi), n=len(qs),
+        k_arm_lo=arm_lo,
+        k_arm_hi=arm_hi,
+        kq_lo_paper=kq_lo_p,
+        kq_hi_paper=kq_hi_p,
+        kq_lo=float(kq_lo),
+        kq_hi=float(kq_hi),
+        c1=float(c1),
+        c2=float(c2),
+        kr_lo_paper=kq_lo_p / c1**2,
+        kr_hi_paper=kq_hi_p / c2**2,
+        kr_lo_prop7=float(kq_lo) / c1**2,
+        kr_hi_prop7=float(kq_hi) / c2**2,
+        kr_lo_path=float(kh_lo),
+        kr_hi_path=float(kh_hi),
+        n=len(qs),
     )
 
 
@@ -183,8 +195,9 @@ def initial_switching_function(scenario: Scenario) -> tuple[np.ndarray, np.ndarr
     return s0, q0
 
 
-def reaching_time_bound(scenario: Scenario, method: str = "path",
-                        qs: np.ndarray | None = None) -> ReachingBound:
+def reaching_time_bound(
+    scenario: Scenario, method: str = "path", qs: np.ndarray | None = None
+) -> ReachingBound:
     """Upper bound t_max of the reaching time, Eqs. (26)-(27), for the scenario's initial error.
 
     Parameters
@@ -209,8 +222,16 @@ def reaching_time_bound(scenario: Scenario, method: str = "path",
     H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
     V0 = 0.5 * float(s0 @ H0 @ s0)
     t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
-    return ReachingBound(t_max=float(t_max), c3=float(c3), c4=float(c4), V0=V0, k_lo=float(k_lo),
-                         k_hi=float(k_hi), s0=s0, method=method)
+    return ReachingBound(
+        t_max=float(t_max),
+        c3=float(c3),
+        c4=float(c4),
+        V0=V0,
+        k_lo=float(k_lo),
+        k_hi=float(k_hi),
+        s0=s0,
+        method=method,
+    )
 
 
 def reaching_envelope(t, bound: ReachingBound, printed: bool = False) -> np.ndarray:

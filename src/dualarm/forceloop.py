@@ -65,8 +65,13 @@ def force_loop(scenario: Scenario, q: np.ndarray, qd: np.ndarray | None = None) 
     eig_KfS = np.linalg.eigvals(Kf @ S_hat)
     lam = np.linalg.eigvals(S_hat)
     kf_limit = float(np.min(2.0 * lam.real / np.abs(lam) ** 2)) if np.all(lam.real > 0) else 0.0
-    return ForceLoop(S_hat=S_hat, Gamma=Gamma, eig_KfS=eig_KfS,
-                     contraction=float(np.max(np.abs(np.linalg.eigvals(Gamma)))), kf_limit=kf_limit)
+    return ForceLoop(
+        S_hat=S_hat,
+        Gamma=Gamma,
+        eig_KfS=eig_KfS,
+        contraction=float(np.max(np.abs(np.linalg.eigvals(Gamma)))),
+        kf_limit=kf_limit,
+    )
 
 
 def force_loop_along(scenario: Scenario, qs: np.ndarray) -> dict:
@@ -77,21 +82,37 @@ def force_loop_along(scenario: Scenario, qs: np.ndarray) -> dict:
     """
     loops = [force_loop(scenario, q) for q in np.atleast_2d(qs)]
     lim = np.array([lp.kf_limit for lp in loops])
-    return dict(eig_KfS=np.array([lp.eig_KfS for lp in loops]),
-                contraction=np.array([lp.contraction for lp in loops]),
-                kf_limit=lim, kf_limit_min=float(lim.min()))
+    return dict(
+        eig_KfS=np.array([lp.eig_KfS for lp in loops]),
+        contraction=np.array([lp.contraction for lp in loops]),
+        kf_limit=lim,
+        kf_limit_min=float(lim.min()),
+    )
 
 
-def measured_force_contraction(result: SimResult, start: int = 0, n: int = 12) -> float:
-    """Per-sample contraction of the force transient measured in a simulation.
+def measured_force_contraction(
+    result: SimResult, start: int = 0, n: int = 40
+) -> tuple[float, np.ndarray]:
+    """Per-sample force recursion measured in a simulation.
 
-    With d_k = f_{k+1} - f_k, the recursion gives d_{k+1} ~ Gamma d_k while the transient dominates
-    the slow drift of f*. Returns (||d_{start+n}|| / ||d_start||)^(1/n), the geometric mean ratio.
+    With d_k = f_{k+1} - f_k the recursion predicts d_{k+1} ~ Gamma d_k while the transient
+    dominates the slow drift of f*. A least-squares fit of Gamma over samples ``start`` ..
+    ``start + n`` gives the measured recursion; it also contains what the linear prediction leaves
+    out (the integrator in s_f fed back through R and the boundary layer, T_d's dependence on f).
+
+    Returns
+    -------
+    contraction : float
+        Spectral radius of the fitted recursion.
+    eigenvalues : ndarray (4,)
+        Its eigenvalues.
     """
-    d = np.diff(result.f[start:start + n + 2], axis=0)
-    if len(d) < n + 1:
-        raise ValueError(f"the result holds too few samples after start = {start} (need {n + 2})")
-    a, b = np.linalg.norm(d[0]), np.linalg.norm(d[n])
-    if a == 0.0:
-        raise ValueError("no force transient at that start (f does not change)")
-    return float((b / a) ** (1.0 / n))
+    f = result.f[start : start + n + 2]
+    if len(f) < n + 2:
+        raise ValueError(
+            f"the result holds too few samples after start = {start} (need n + 2 = {n + 2})"
+        )
+    d = np.diff(f, axis=0)
+    G = np.linalg.lstsq(d[:-1], d[1:], rcond=None)[0].T
+    lam = np.linalg.eigvals(G)
+    return float(np.max(np.abs(lam))), lam

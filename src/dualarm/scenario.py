@@ -56,7 +56,9 @@ def _scalar(name: str, value, *, lo: float = 0.0, strict: bool = True) -> float:
 
 @dataclass(frozen=True)
 class Gains:
-    """Controller gains of (22)-(25), in the ordering s = [s_f (f_int,x, f_int,y, m_int,z, f_n); s_p (x, theta)].
+    """Controller gains of (22)-(25).
+
+    Ordering: s = [s_f (f_int,x, f_int,y, m_int,z, f_n); s_p (x, theta)].
 
     Attributes
     ----------
@@ -65,13 +67,15 @@ class Gains:
     eps : float
         Constant switching gain epsilon > 0 of (24). Paper: 1.
     Delta : 6-vector
-        Boundary-layer thicknesses Delta_i > 0 of sat(s_i / Delta_i). Paper: (0.03, 0.03, 0.03, 0.05, 0.05, 0.03).
+        Boundary-layer thicknesses Delta_i > 0 of sat(s_i / Delta_i).
+        Paper: (0.03, 0.03, 0.03, 0.05, 0.05, 0.03).
     Kf : 4-vector
         Force weighting K_f = diag(Kf) of (22), units 1/kg. Paper: 0.02 each.
     Kp : 2-vector
         Position gain K_p = diag(Kp) of (22), 1/s. Paper: 15 each.
     switching : {"sat", "sgn"}
-        "sat" replaces every sgn(s_i) by sat(s_i / Delta_i) (the boundary layer); "sgn" is the ideal law.
+        "sat" replaces every sgn(s_i) by sat(s_i / Delta_i) (the boundary layer); "sgn" is the
+        ideal law.
     """
 
     R: tuple | np.ndarray = (2000.0, 2000.0, 2000.0, 2000.0, 1000.0, 1000.0)
@@ -82,7 +86,7 @@ class Gains:
     switching: str = "sat"
 
     def __post_init__(self) -> None:
-        self.R_matrix  # validates R
+        _ = self.R_matrix  # validates R
         _scalar("eps", self.eps)
         if self.switching not in SWITCHING_MODES:
             raise ValueError(f"switching must be one of {SWITCHING_MODES}, got {self.switching!r}")
@@ -101,7 +105,9 @@ class Gains:
         if r.shape == (6,):
             r = np.diag(r)
         if r.shape != (6, 6):
-            raise ValueError(f"R must be a 6-vector (its diagonal) or a 6 x 6 matrix, got shape {r.shape}")
+            raise ValueError(
+                f"R must be a 6-vector (its diagonal) or a 6 x 6 matrix, got shape {r.shape}"
+            )
         if not np.all(np.isfinite(r)):
             raise ValueError("R must be finite")
         if not np.allclose(r, r.T, rtol=1e-12, atol=0.0):
@@ -132,7 +138,8 @@ class Gains:
 class DesiredTrajectory:
     """Desired motion and force of (38).
 
-    x_d(t) = -x_amp cos(x_omega t),  theta_d = atan2(sqrt(d3^2 - x_d^2), x_d) - pi/2 = -asin(x_d / d3),
+    x_d(t) = -x_amp cos(x_omega t),
+    theta_d = atan2(sqrt(d3^2 - x_d^2), x_d) - pi/2 = -asin(x_d / d3),
     f_int,d = 0,  f_nd(t) = fn_mean + fn_amp sin(fn_omega t).
 
     Attributes
@@ -142,7 +149,8 @@ class DesiredTrajectory:
     x_omega : float
         Angular frequency of x_d, rad/s. Paper: 0.25 pi.
     fn_mean, fn_amp : float
-        Mean and amplitude of f_nd, N. Paper: -50, -25 (f_n < 0 presses the object into the surface).
+        Mean and amplitude of f_nd, N. Paper: -50, -25 (f_n < 0 presses the object into the
+        surface).
     fn_omega : float
         Angular frequency of f_nd, rad/s. Paper: 0.5 pi.
     """
@@ -169,7 +177,7 @@ class DesiredTrajectory:
 
 @kernel
 def desired_motion(t: float, traj: np.ndarray, d3: float):
-    """Desired generalised coordinates r_pd = [x_d, theta_d] and their first two derivatives, Eq. (38).
+    """Desired coordinates r_pd = [x_d, theta_d] and their first two derivatives, Eq. (38).
 
     Parameters
     ----------
@@ -251,7 +259,11 @@ class Scenario:
 
     def __post_init__(self) -> None:
         _scalar("Ts", self.Ts)
-        if isinstance(self.substeps, bool) or not isinstance(self.substeps, (int, np.integer)) or self.substeps < 1:
+        if (
+            isinstance(self.substeps, bool)
+            or not isinstance(self.substeps, (int, np.integer))
+            or self.substeps < 1
+        ):
             raise ValueError(f"substeps must be an integer >= 1, got {self.substeps!r}")
         _scalar("force_limit", self.force_limit)
         err = _vector("initial_error", self.initial_error, 2, positive=False)
@@ -264,14 +276,20 @@ class Scenario:
         x0 = -self.trajectory.x_amp + err[0]
         if abs(x0) >= d3:
             raise ValueError(
-                f"initial_error dx = {err[0]} puts the object at x(0) = {x0:.4g} m, off the circle: "
+                f"initial_error dx = {err[0]} puts the object at x(0) = {x0:.4g} m, "
+                "off the circle: "
                 f"allowed range |x_d(0) + dx| < d3 = {d3} m"
             )
         _validate.elbow_signs(self.elbow, "elbow", 2)
         theta0 = -math.asin(-self.trajectory.x_amp / d3) + err[1]
         try:
-            manifold_state(np.array([x0, theta0]), np.zeros(2), self.system.lengths,
-                           self.system.geom, elbow=self.elbow)
+            manifold_state(
+                np.array([x0, theta0]),
+                np.zeros(2),
+                self.system.lengths,
+                self.system.geom,
+                elbow=self.elbow,
+            )
         except ValueError as exc:
             raise ValueError(
                 f"initial_error = {tuple(err)} gives an initial pose (x, theta) = ({x0:.4g} m, "
@@ -280,5 +298,5 @@ class Scenario:
 
 
 def paper_scenario() -> Scenario:
-    """The scenario of Section IV with every value and gain of the paper (and Ts = 1 ms, our choice)."""
+    """The scenario of Section IV: every value and gain of the paper (and Ts = 1 ms, our choice)."""
     return Scenario()

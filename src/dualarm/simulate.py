@@ -119,8 +119,17 @@ def disturbance_forces(t: float, dist: np.ndarray):
 
 
 @kernel
-def plant_rates(t: float, z: np.ndarray, tau: np.ndarray, beta: np.ndarray, lengths: np.ndarray,
-                geom: np.ndarray, elbow: np.ndarray, dist: np.ndarray, traj: np.ndarray):
+def plant_rates(
+    t: float,
+    z: np.ndarray,
+    tau: np.ndarray,
+    beta: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    elbow: np.ndarray,
+    dist: np.ndarray,
+    traj: np.ndarray,
+):
     """Time derivative of the plant state z = [x, theta, x', theta', int e_f (4)].
 
     The first four rates come from :func:`dualarm.plant.reduced_state_derivative` (the
@@ -135,8 +144,9 @@ def plant_rates(t: float, z: np.ndarray, tau: np.ndarray, beta: np.ndarray, leng
         0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
     """
     f1, f2, f0 = disturbance_forces(t, dist)
-    zdot, _, _, _, f, status = reduced_state_derivative(z[0:4], tau, f1, f2, f0, beta, lengths,
-                                                       geom, elbow)
+    zdot, _, _, _, f, status = reduced_state_derivative(
+        z[0:4], tau, f1, f2, f0, beta, lengths, geom, elbow
+    )
     dz = np.zeros(8)
     dz[0:4] = zdot
     dz[4:8] = f - desired_force(t, traj)
@@ -144,18 +154,30 @@ def plant_rates(t: float, z: np.ndarray, tau: np.ndarray, beta: np.ndarray, leng
 
 
 @kernel
-def _rk4_interval(t: float, z: np.ndarray, tau: np.ndarray, Ts: float, substeps: int,
-                  beta: np.ndarray, lengths: np.ndarray, geom: np.ndarray, elbow: np.ndarray,
-                  dist: np.ndarray, traj: np.ndarray):
+def _rk4_interval(
+    t: float,
+    z: np.ndarray,
+    tau: np.ndarray,
+    Ts: float,
+    substeps: int,
+    beta: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    elbow: np.ndarray,
+    dist: np.ndarray,
+    traj: np.ndarray,
+):
     """Classical RK4 over one hold interval [t, t + Ts] with the torque held (zero-order hold)."""
     h = Ts / substeps
     for j in range(substeps):
         tj = t + j * h
         k1, _, st1 = plant_rates(tj, z, tau, beta, lengths, geom, elbow, dist, traj)
-        k2, _, st2 = plant_rates(tj + 0.5 * h, z + 0.5 * h * k1, tau, beta, lengths, geom, elbow,
-                                 dist, traj)
-        k3, _, st3 = plant_rates(tj + 0.5 * h, z + 0.5 * h * k2, tau, beta, lengths, geom, elbow,
-                                 dist, traj)
+        k2, _, st2 = plant_rates(
+            tj + 0.5 * h, z + 0.5 * h * k1, tau, beta, lengths, geom, elbow, dist, traj
+        )
+        k3, _, st3 = plant_rates(
+            tj + 0.5 * h, z + 0.5 * h * k2, tau, beta, lengths, geom, elbow, dist, traj
+        )
         k4, _, st4 = plant_rates(tj + h, z + h * k3, tau, beta, lengths, geom, elbow, dist, traj)
         status = max(st1, st2, st3, st4)
         if status != 0:
@@ -165,11 +187,30 @@ def _rk4_interval(t: float, z: np.ndarray, tau: np.ndarray, Ts: float, substeps:
 
 
 @kernel
-def _closed_loop(z0: np.ndarray, n: int, Ts: float, substeps: int, beta: np.ndarray,
-                 beta_hat: np.ndarray, delta_beta: np.ndarray, df_arm: np.ndarray,
-                 df_obj: np.ndarray, lengths: np.ndarray, geom: np.ndarray, elbow: np.ndarray,
-                 dist: np.ndarray, traj: np.ndarray, R: np.ndarray, eps: float, Delta: np.ndarray,
-                 Kf: np.ndarray, Kp: np.ndarray, mode: int, force_limit: float, out: np.ndarray):
+def _closed_loop(
+    z0: np.ndarray,
+    n: int,
+    Ts: float,
+    substeps: int,
+    beta: np.ndarray,
+    beta_hat: np.ndarray,
+    delta_beta: np.ndarray,
+    df_arm: np.ndarray,
+    df_obj: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    elbow: np.ndarray,
+    dist: np.ndarray,
+    traj: np.ndarray,
+    R: np.ndarray,
+    eps: float,
+    Delta: np.ndarray,
+    Kf: np.ndarray,
+    Kp: np.ndarray,
+    mode: int,
+    force_limit: float,
+    out: np.ndarray,
+):
     """Run the sampled-data loop for n samples; write row k of ``out`` at t_k.
 
     Row layout of ``out`` (width 48): t, q (6), qd (6), p (3), p_des (3), f (4), f_des (4), s (6),
@@ -188,9 +229,30 @@ def _closed_loop(z0: np.ndarray, n: int, Ts: float, substeps: int, beta: np.ndar
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
         fd = desired_force(t, traj)
-        tau, s = control_torque(q, qd, z[0:2], z[2:4], f_meas, z[4:8], rpd, rpd_dot, rpd_ddot,
-                                fd, beta_hat, delta_beta, df_arm, df_obj, lengths, geom, R, eps,
-                                Delta, Kf, Kp, mode)
+        tau, s = control_torque(
+            q,
+            qd,
+            z[0:2],
+            z[2:4],
+            f_meas,
+            z[4:8],
+            rpd,
+            rpd_dot,
+            rpd_ddot,
+            fd,
+            beta_hat,
+            delta_beta,
+            df_arm,
+            df_obj,
+            lengths,
+            geom,
+            R,
+            eps,
+            Delta,
+            Kf,
+            Kp,
+            mode,
+        )
         row = out[k]
         row[0] = t
         row[1:7] = q
@@ -240,8 +302,16 @@ def scenario_arrays(scenario: Scenario) -> dict:
         lengths=np.ascontiguousarray(sys.lengths, dtype=float),
         geom=sys.geom,
         elbow=_validate.elbow_signs(scenario.elbow, "elbow", 2),
-        dist=np.concatenate([dist.arm_amplitude, dist.object_amplitude, [dist.omega],
-                             dist.arm1_phase, dist.arm2_phase, dist.object_phase]).astype(float),
+        dist=np.concatenate(
+            [
+                dist.arm_amplitude,
+                dist.object_amplitude,
+                [dist.omega],
+                dist.arm1_phase,
+                dist.arm2_phase,
+                dist.object_phase,
+            ]
+        ).astype(float),
         traj=scenario.trajectory.vector,
         R=np.ascontiguousarray(g.R_matrix),
         eps=float(g.eps),
@@ -285,10 +355,30 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
     a = scenario_arrays(scenario)
     z0 = initial_plant_state(scenario)
     out = np.zeros((n, 48))
-    rows, status = _closed_loop(z0, n, Ts, scenario.substeps, a["beta"], a["beta_hat"],
-                                a["delta_beta"], a["df_arm"], a["df_obj"], a["lengths"], a["geom"],
-                                a["elbow"], a["dist"], a["traj"], a["R"], a["eps"], a["Delta"], a["Kf"],
-                                a["Kp"], a["mode"], float(scenario.force_limit), out)
+    rows, status = _closed_loop(
+        z0,
+        n,
+        Ts,
+        scenario.substeps,
+        a["beta"],
+        a["beta_hat"],
+        a["delta_beta"],
+        a["df_arm"],
+        a["df_obj"],
+        a["lengths"],
+        a["geom"],
+        a["elbow"],
+        a["dist"],
+        a["traj"],
+        a["R"],
+        a["eps"],
+        a["Delta"],
+        a["Kf"],
+        a["Kp"],
+        a["mode"],
+        float(scenario.force_limit),
+        out,
+    )
     out = out[:rows]
     if status == 0:
         message = "completed"
@@ -296,9 +386,19 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
         t_stop = rows * Ts if rows < n else (n - 1) * Ts
         message = f"stopped at t = {t_stop:.4f} s: {STOP_REASONS[status]}"
     return SimResult(
-        t=out[:, 0].copy(), q=out[:, 1:7].copy(), qd=out[:, 7:13].copy(),
-        p=out[:, 13:16].copy(), p_des=out[:, 16:19].copy(), f=out[:, 19:23].copy(),
-        f_des=out[:, 23:27].copy(), s=out[:, 27:33].copy(), tau=out[:, 33:39].copy(),
-        int_ef=out[:, 39:43].copy(), constraint_residual=out[:, 43].copy(),
-        success=status == 0, message=message, status=int(status), scenario=scenario,
+        t=out[:, 0].copy(),
+        q=out[:, 1:7].copy(),
+        qd=out[:, 7:13].copy(),
+        p=out[:, 13:16].copy(),
+        p_des=out[:, 16:19].copy(),
+        f=out[:, 19:23].copy(),
+        f_des=out[:, 23:27].copy(),
+        s=out[:, 27:33].copy(),
+        tau=out[:, 33:39].copy(),
+        int_ef=out[:, 39:43].copy(),
+        constraint_residual=out[:, 43].copy(),
+        success=status == 0,
+        message=message,
+        status=int(status),
+        scenario=scenario,
     )

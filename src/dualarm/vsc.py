@@ -29,8 +29,9 @@ SGN = 1  #: ideal switching sgn(s_i)
 
 
 @kernel
-def switching_function(int_ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray,
-                       Kf: np.ndarray, Kp: np.ndarray) -> np.ndarray:
+def switching_function(
+    int_ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray, Kf: np.ndarray, Kp: np.ndarray
+) -> np.ndarray:
     """Switching function s = [s_f; s_p], Eq. (22).
 
     Parameters
@@ -56,9 +57,16 @@ def switching_function(int_ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray,
 
 
 @kernel
-def equivalent_velocities(int_ef: np.ndarray, ef: np.ndarray, ep: np.ndarray, ep_dot: np.ndarray,
-                          rpd_dot: np.ndarray, rpd_ddot: np.ndarray, Kf: np.ndarray,
-                          Kp: np.ndarray):
+def equivalent_velocities(
+    int_ef: np.ndarray,
+    ef: np.ndarray,
+    ep: np.ndarray,
+    ep_dot: np.ndarray,
+    rpd_dot: np.ndarray,
+    rpd_ddot: np.ndarray,
+    Kf: np.ndarray,
+    Kp: np.ndarray,
+):
     """Equivalent velocity and acceleration r_eq', r_eq'' of Theorem 1, Eq. (24).
 
     r_eq' = [-K_f int e_f; r_pd' - K_p e_p],  r_eq'' = [-K_f e_f; r_pd'' - K_p e_p'].
@@ -99,8 +107,9 @@ def switching_term(s: np.ndarray, Delta: np.ndarray, mode: int) -> np.ndarray:
 
 
 @kernel
-def disturbance_bound(q: np.ndarray, lengths: np.ndarray, alpha: float, df_arm: np.ndarray,
-                      df_obj: np.ndarray) -> np.ndarray:
+def disturbance_bound(
+    q: np.ndarray, lengths: np.ndarray, alpha: float, df_arm: np.ndarray, df_obj: np.ndarray
+) -> np.ndarray:
     """Joint-space disturbance bound delta f-bar, Eq. (25).
 
     delta f-bar = [delta f_1 + alpha |A_1^T| delta f_0; delta f_2 + (1 - alpha) |A_2^T| delta f_0].
@@ -125,19 +134,38 @@ def disturbance_bound(q: np.ndarray, lengths: np.ndarray, alpha: float, df_arm: 
 
 
 @kernel
-def uncertainty_bound(Y_r: np.ndarray, Jq_inv: np.ndarray, delta_beta: np.ndarray,
-                      dfbar: np.ndarray) -> np.ndarray:
+def uncertainty_bound(
+    Y_r: np.ndarray, Jq_inv: np.ndarray, delta_beta: np.ndarray, dfbar: np.ndarray
+) -> np.ndarray:
     """delta T = |Y(r, r', r_eq'', r_eq')| delta beta + |J_q^{-T}| delta f-bar, Eq. (25)."""
     return np.abs(Y_r) @ delta_beta + np.abs(Jq_inv.T) @ dfbar
 
 
 @kernel
-def control_torque(q: np.ndarray, qd: np.ndarray, rp: np.ndarray, rp_dot: np.ndarray,
-                   f_meas: np.ndarray, int_ef: np.ndarray, rpd: np.ndarray, rpd_dot: np.ndarray,
-                   rpd_ddot: np.ndarray, fd: np.ndarray, beta_hat: np.ndarray,
-                   delta_beta: np.ndarray, df_arm: np.ndarray, df_obj: np.ndarray,
-                   lengths: np.ndarray, geom: np.ndarray, R: np.ndarray, eps: float,
-                   Delta: np.ndarray, Kf: np.ndarray, Kp: np.ndarray, mode: int):
+def control_torque(
+    q: np.ndarray,
+    qd: np.ndarray,
+    rp: np.ndarray,
+    rp_dot: np.ndarray,
+    f_meas: np.ndarray,
+    int_ef: np.ndarray,
+    rpd: np.ndarray,
+    rpd_dot: np.ndarray,
+    rpd_ddot: np.ndarray,
+    fd: np.ndarray,
+    beta_hat: np.ndarray,
+    delta_beta: np.ndarray,
+    df_arm: np.ndarray,
+    df_obj: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    R: np.ndarray,
+    eps: float,
+    Delta: np.ndarray,
+    Kf: np.ndarray,
+    Kp: np.ndarray,
+    mode: int,
+):
     """The VSC law (24) applied in joint space as (33).
 
     T = Y(r, r', r_eq'', r_eq') beta_hat - R s - T_d - eps sgn(s) + B f   (24)

@@ -1,0 +1,114 @@
+"""Properties 4 and 7 and the reaching-time bound (26)-(28) against simulation and theory."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from dualarm import paper_scenario, reaching_time_bound, simulate
+from dualarm.bounds import (
+    inertia_bounds,
+    measured_reaching_time,
+    path_configurations,
+    reaching_envelope,
+)
+from dualarm.closed_chain import chain_dynamics
+from dualarm.reduced import reduced_dynamics
+
+SC = replace(paper_scenario(), initial_error=(0.05, 0.0))
+
+
+@pytest.fixture(scope="module")
+def reaching_run():
+    return simulate(SC, 1.5)
+
+
+def test_property4_upper_bound_as_printed_is_not_an_upper_bound():
+    """DESIGN §2 item 7: max(k_1'', k_2'') leaves out alpha A_i^T M_0 A_i."""
+    b = inertia_bounds(SC)
+    assert b.kq_hi > 2.0 * b.kq_hi_paper
+    assert b.kq_lo >= b.kq_lo_paper  # the lower bound of Property 4 is valid
+
+
+def test_bounds_hold_on_visited_states(reaching_run):
+    """k_r' <= eig(H) <= k_r'' at the simulated states, for the valid routes."""
+    b = inertia_bounds(SC)
+    sys = SC.system
+    lam = np.array(
+        [
+            np.linalg.eigvalsh(
+                reduced_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+            )[[0, -1]]
+            for q in reaching_run.q[::25]
+        ]
+    )
+    for method in ("property7",):
+        lo, hi = b.kr(method)
+        assert lam[:, 0].min() >= lo and lam[:, 1].max() <= hi
+    lo, hi = b.kr("path")  # path bounds: grid over the path; visited states stay near it
+    assert lam[:, 0].min() >= 0.98 * lo and lam[:, 1].max() <= 1.02 * hi
+    lam_M = np.array(
+        [
+            np.linalg.eigvalsh(chain_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0])[
+                [0, -1]
+            ]
+            for q in path_configurations(SC)
+        ]
+    )
+    assert lam_M[:, 0].min() == pytest.approx(b.kq_lo) and lam_M[:, 1].max() == pytest.approx(
+        b.kq_hi
+    )
+
+
+def test_t_max_solves_the_comparison_equation():
+    """(26) is the zero of the solution of d sqrt(V)/dt = -(c3/2) sqrt(V) - c4/2 ((31)-(32))."""
+    rb = reaching_time_bound(SC)
+    sol = solve_ivp(
+        lambda t, w: [-0.5 * rb.c3 * w[0] - 0.5 * rb.c4],
+        (0, 10),
+        [np.sqrt(rb.V0)],
+        events=lambda t, w: w[0],
+        rtol=1e-12,
+        atol=1e-14,
+    )
+    assert sol.t_events[0][0] == pytest.approx(rb.t_max, rel=1e-8)
+
+
+def test_reaching_time_below_t_max(reaching_run):
+    t_reach = measured_reaching_time(reaching_run)
+    for method in ("path", "property7"):
+        rb = reaching_time_bound(SC, method)
+        assert 0.0 < t_reach < rb.t_max, (method, t_reach, rb.t_max)
+
+
+def test_norm_s_below_corrected_envelope(reaching_run):
+    r = reaching_run
+    t_reach = measured_reaching_time(r)
+    rb = reaching_time_bound(SC)
+    phase = r.t <= t_reach
+    assert phase.sum() > 10
+    assert np.all(np.linalg.norm(r.s[phase], axis=1) <= reaching_envelope(r.t[phase], rb))
+
+
+def test_envelope_as_printed_fails_at_t0():
+    """DESIGN §2 item 6: with sqrt(2/k_r'') the bound (28) is below ||s(0)|| already."""
+    rb = reaching_time_bound(SC)
+    assert np.linalg.norm(rb.s0) > reaching_envelope(0.0, rb, printed=True)
+    assert np.linalg.norm(rb.s0) <= reaching_envelope(0.0, rb)
+
+
+def test_reaching_bound_fields_and_monotonicity():
+    rb = reaching_time_bound(SC)
+    assert rb.c3 == pytest.approx(2 * 1000.0 / rb.k_hi)
+    assert rb.c4 == pytest.approx(1.0 * np.sqrt(2 / rb.k_hi))
+    assert rb.V0 > 0 and rb.k_lo < rb.k_hi
+    faster = replace(SC, gains=replace(SC.gains, eps=10.0))
+    assert reaching_time_bound(faster).t_max < rb.t_max  # Remark 1
+    zero = reaching_time_bound(paper_scenario())
+    assert zero.V0 == 0.0 and zero.t_max == 0.0
+
+
+def test_bad_method():
+    with pytest.raises(ValueError, match="method"):
+        reaching_time_bound(SC, "guess")

@@ -1,0 +1,97 @@
+"""Section IV values and the validation of scenarios and of simulate's arguments."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from dualarm import paper_scenario, simulate
+from dualarm.params import ArmParams, Link, System
+from dualarm.scenario import DesiredTrajectory, Gains, desired_force, desired_motion
+
+
+def test_paper_values():
+    sc = paper_scenario()
+    g = sc.gains
+    assert np.array_equal(np.diag(g.R_matrix), [2000, 2000, 2000, 2000, 1000, 1000])
+    assert g.eps == 1.0
+    assert np.array_equal(g.Delta_vector, [0.03, 0.03, 0.03, 0.05, 0.05, 0.03])
+    assert np.array_equal(g.Kf_vector, [0.02] * 4) and np.array_equal(g.Kp_vector, [15, 15])
+    assert g.switching == "sat"
+    assert sc.Ts == 1e-3 and tuple(sc.initial_error) == (0.0, 0.0)
+    assert np.allclose(sc.uncertainty.beta_hat, [10, 2] + [14, 4, 0.3, 10, 4, 0.1] * 2)
+    assert np.allclose(sc.system.geom, [1, 1, 0.7, 0.5, 9.8])
+
+
+def test_desired_trajectory_derivatives_and_tangent_angle():
+    traj, d3 = DesiredTrajectory().vector, 0.7
+    for t in np.linspace(0.0, 8.0, 17):
+        r, rd, rdd = desired_motion(t, traj, d3)
+        # theta_d of (38) as printed, against our closed form
+        assert r[1] == pytest.approx(
+            np.arctan2(np.sqrt(d3**2 - r[0] ** 2), r[0]) - np.pi / 2, abs=1e-14
+        )
+        h = 1e-5
+        rp, rdp, _ = desired_motion(t + h, traj, d3)
+        rm, rdm, _ = desired_motion(t - h, traj, d3)
+        assert np.allclose((rp - rm) / (2 * h), rd, atol=1e-8)
+        assert np.allclose((rdp - rdm) / (2 * h), rdd, atol=1e-7)
+    assert desired_force(1.0, traj)[3] == pytest.approx(-75.0)
+    assert np.all(desired_force(0.3, traj)[:3] == 0.0)
+
+
+@pytest.mark.parametrize(
+    "gains, match",
+    [
+        (dict(R=np.diag([1, 1, 1, 1, 1, 1.0]) + np.triu(np.ones((6, 6)), 1)), "symmetric"),
+        (dict(R=(2000, 2000, 2000, 2000, -1, 1000)), "positive definite"),
+        (dict(R=(1, 2, 3)), "R must"),
+        (dict(eps=0.0), "eps"),
+        (dict(eps=-1.0), "eps"),
+        (dict(Delta=(0.03, 0.03, 0.0, 0.05, 0.05, 0.03)), "Delta"),
+        (dict(Kf=(0.02, 0.02, 0.02, -0.02)), "Kf"),
+        (dict(Kp=(15, 0)), "Kp"),
+        (dict(switching="tanh"), "switching"),
+    ],
+)
+def test_bad_gains_raise(gains, match):
+    with pytest.raises(ValueError, match=match):
+        Gains(**gains)
+
+
+def test_sgn_does_not_need_delta():
+    Gains(switching="sgn", Delta=(0.0,) * 6)
+
+
+@pytest.mark.parametrize(
+    "change, match",
+    [
+        (dict(Ts=0.0), "Ts"),
+        (dict(Ts=-1e-3), "Ts"),
+        (dict(trajectory=DesiredTrajectory(x_amp=0.7)), "x_amp"),
+        (dict(initial_error=(-0.3, 0.0)), "initial_error"),
+        (dict(initial_error=(1.3, 0.0)), "initial_error"),
+        (dict(initial_error=(0.0, float("nan"))), "initial_error"),
+        (dict(substeps=0), "substeps"),
+    ],
+)
+def test_bad_scenario_raises(change, match):
+    with pytest.raises(ValueError, match=match):
+        replace(paper_scenario(), **change)
+
+
+def test_unreachable_initial_pose_raises():
+    short = ArmParams(links=(Link(10, 2, 0.1, 0.2), Link(10, 2, 0.1, 0.2), Link(2, 0.5, 0.1, 0.2)))
+    with pytest.raises(ValueError, match="initial_error.*cannot reach"):
+        replace(paper_scenario(), system=System(arm1=short))
+
+
+@pytest.mark.parametrize("t_final", [0.0, -1.0, float("nan")])
+def test_bad_t_final(t_final):
+    with pytest.raises(ValueError, match="t_final"):
+        simulate(paper_scenario(), t_final)
+
+
+def test_simulate_rejects_non_scenario():
+    with pytest.raises(TypeError, match="scenario"):
+        simulate({"Ts": 1e-3}, 1.0)
