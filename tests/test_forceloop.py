@@ -129,3 +129,13 @@ def test_measured_contraction_is_below_one_and_near_prediction():
     assert rho <= predicted + 1e-3
     with pytest.raises(ValueError, match="too few"):
         measured_force_contraction(simulate(SC, 0.01))
+
+
+def test_observed_limit_brackets_and_lies_near_prediction(kf_limit):
+    from dualarm.forceloop import observed_kf_limit
+
+    lo, hi = observed_kf_limit(SC, 0.8 * kf_limit, 1.2 * kf_limit, t_final=1.0, iterations=4)
+    assert 0.8 * kf_limit <= lo < hi <= 1.2 * kf_limit
+    assert hi - lo <= 0.4 * kf_limit / 2**4 + 1e-15
+    with pytest.raises(ValueError, match="lo"):
+        observed_kf_limit(SC, 1.2 * kf_limit, 1.5 * kf_limit, t_final=0.5)

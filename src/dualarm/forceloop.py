@@ -17,15 +17,21 @@ prediction leaves out the dependence of T_d = delta T .* sat(s / Delta) on f_m (
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from dualarm.reduced import reduced_dynamics
 from dualarm.scenario import Scenario
-from dualarm.simulate import SimResult
+from dualarm.simulate import SimResult, simulate
 
-__all__ = ["ForceLoop", "force_loop", "force_loop_along", "measured_force_contraction"]
+__all__ = [
+    "ForceLoop",
+    "force_loop",
+    "force_loop_along",
+    "measured_force_contraction",
+    "observed_kf_limit",
+]
 
 
 @dataclass(frozen=True)
@@ -116,3 +122,24 @@ def measured_force_contraction(
     G = np.linalg.lstsq(d[:-1], d[1:], rcond=None)[0].T
     lam = np.linalg.eigvals(G)
     return float(np.max(np.abs(lam))), lam
+
+
+def observed_kf_limit(scenario: Scenario, lo: float, hi: float, t_final: float = 3.0,
+                      iterations: int = 8) -> tuple[float, float]:
+    """Bracket the K_f scale at which the simulated force loop starts to diverge (bisection).
+
+    K_f = k I; ``lo`` must converge and ``hi`` diverge over ``t_final`` seconds. Returns the final
+    bracket (k_converges, k_diverges).
+    """
+    def converges(k: float) -> bool:
+        sc = replace(scenario, gains=replace(scenario.gains, Kf=(k,) * 4))
+        return simulate(sc, t_final).success
+
+    if not converges(lo):
+        raise ValueError(f"lo = {lo} does not converge: choose a smaller lower end")
+    if converges(hi):
+        raise ValueError(f"hi = {hi} does not diverge: choose a larger upper end")
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if converges(mid) else (lo, mid)
+    return lo, hi
