@@ -26,16 +26,19 @@ JIT_ENABLED: bool = _numba is not None and os.environ.get("DUALARM_NO_JIT", "0")
 
 
 def _source_digest() -> str:
-    """A digest of every module of the package (and of the numba and Python versions).
+    """A digest of every module that holds kernels (and of the numba and Python versions).
 
     numba's own cache is keyed on each function's file only: a cached caller would keep an old
-    copy of a callee edited in another module. Keying the cache folder on the whole package
-    makes any edit recompile everything, once.
+    copy of a callee edited in another module. Keying the cache folder on all kernel modules
+    together makes any edit of one recompile everything, once.
     """
     h = hashlib.sha256()
     for path in sorted(Path(__file__).parent.glob("*.py")):
+        text = path.read_bytes()
+        if path.name != "_jit.py" and b"@kernel" not in text:
+            continue
         h.update(path.name.encode())
-        h.update(path.read_bytes())
+        h.update(text)
     h.update(f"{getattr(_numba, '__version__', '')} {sys.version}".encode())
     return h.hexdigest()[:16]
 
