@@ -88,9 +88,10 @@ sphinx:
     # page. Everything below lands in _build/html/_static/.
     html_static_path: [_vendor]
     mathjax_path: mathjax/es5/tex-chtml.js
+    # In this order: RequireJS, the setup (tools/vendor_assets.py), the manager.
     nb_ipywidgets_js:
-      widgets-setup.js: {}
       requirejs/require.js: {}
+      widgets-setup.js: {}
       html-manager/dist/embed-amd.js:
         # Where the manager would fetch widget modules it does not bundle: a local path, so
         # that a missing module is a visible 404 on 127.0.0.1, never a request to the network.

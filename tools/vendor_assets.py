@@ -95,15 +95,42 @@ NPM_PINS = (
     ),
 )
 
-# Written next to the widget manager: webpack reads this global to resolve font URLs, so
-# they come from our copy whatever the depth of the page.
+# Loaded after require.js and before html-manager/embed-amd.js (see nb_ipywidgets_js in
+# _config.yml). It makes the widget manager work offline and with MathJax 3:
+# * webpack resolves the manager's font URLs from a global or from the AMD module's URL:
+#   point both at our copy, whatever the depth of the page;
+# * the manager typesets widget labels with the MathJax 2 call MathJax.Hub.Queue, which
+#   MathJax 3 lacks (a page error): map it onto MathJax 3's typesetPromise.
 WIDGETS_SETUP_JS = """\
-// Written by tools/vendor_assets.py. Loaded before html-manager/embed-amd.js.
+// Written by tools/vendor_assets.py. Loaded after require.js, before embed-amd.js.
 (function () {
   var me = document.currentScript;
   if (me && me.src) {
-    window.__jupyter_widgets_assets_path__ = new URL("html-manager/dist/", me.src).href;
+    var dist = new URL("html-manager/dist/", me.src).href;
+    window.__jupyter_widgets_assets_path__ = dist;
+    var paths = { "@jupyter-widgets/html-manager/dist": dist.slice(0, -1) };
+    if (window.requirejs) {
+      window.requirejs.config({ paths: paths });
+    } else {
+      window.require = { paths: paths }; // read by require.js as its configuration
+    }
   }
+  function shimMathJax2() {
+    var MJ = window.MathJax;
+    if (!MJ || MJ.Hub) return;
+    MJ.Hub = {
+      Queue: function (job) {
+        var el = job && job[2];
+        var run = function () {
+          return MJ.typesetPromise ? MJ.typesetPromise(el ? [el] : undefined) : null;
+        };
+        return MJ.startup && MJ.startup.promise ? MJ.startup.promise.then(run) : run();
+      },
+    };
+  }
+  // MathJax is loaded with `defer`: it exists when DOMContentLoaded fires, before the
+  // widget manager renders.
+  document.addEventListener("DOMContentLoaded", shimMathJax2);
 })();
 """
 
