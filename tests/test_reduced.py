@@ -154,7 +154,9 @@ def test_transformed_equation_18(state, qdd, beta):
     record("(18) = J_q^-T (12)", err)
     assert err < 1e-11 * (1 + np.abs(beta).sum())
     fd = np.arange(6.0)
-    np.testing.assert_allclose(rd.reduced_disturbance(q, fd, LENGTHS, GEOM), Jinv.T @ fd)
+    np.testing.assert_allclose(
+        rd.reduced_disturbance(q, fd, LENGTHS, GEOM), Jinv.T @ fd, rtol=1e-12, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("elbow", ELBOWS)
