@@ -108,7 +108,11 @@ WIDGETS_SETUP_JS = """\
   if (me && me.src) {
     var dist = new URL("html-manager/dist/", me.src).href;
     window.__jupyter_widgets_assets_path__ = dist;
-    var paths = { "@jupyter-widgets/html-manager/dist": dist.slice(0, -1) };
+    // Webpack's public path of each bundled module is its AMD module's folder.
+    var paths = {
+      "@jupyter-widgets": dist.slice(0, -1),
+      "@jupyter-widgets/html-manager/dist": dist.slice(0, -1),
+    };
     if (window.requirejs) {
       window.requirejs.config({ paths: paths });
     } else {

@@ -1,0 +1,171 @@
+"""Shared fixtures for the book tests: the built HTML book, a local web server, headless Chromium.
+
+The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
+needs only one core, so when a selected test asks for ``book_build`` the build starts in a
+subprocess as soon as the session starts, and the unit tests and the chapter notebooks run
+meanwhile on the other core. Nothing is shared: the build executes every chapter itself.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import http.server
+import os
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILD_TIMEOUT = 3600.0  # seconds for the whole book build
+
+# Debian's chromium, driven by pip's playwright (never `playwright install`).
+CHROMIUM = os.environ.get("DUALARM_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+
+
+def build_command(output: Path) -> list[str]:
+    """The build the README documents, with the output redirected to ``output``."""
+    exe = Path(sys.executable).with_name("jupyter-book")
+    jb = str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")
+    return [jb, "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", str(output)]
+
+
+@dataclass
+class BookBuild:
+    returncode: int
+    log: str
+    html: Path
+    seconds: float
+
+    @property
+    def warnings(self) -> list[str]:
+        return [line for line in self.log.splitlines() if "WARNING" in line or "ERROR" in line]
+
+
+class _Build:
+    """``jupyter-book build`` running in the background."""
+
+    def __init__(self, output: Path) -> None:
+        self.output = output
+        self.logfile = output / "build.log"
+        self.t0 = time.monotonic()
+        with open(self.logfile, "w") as log:
+            self.proc = subprocess.Popen(
+                build_command(output), cwd=ROOT, stdout=log, stderr=subprocess.STDOUT
+            )
+        self._result: BookBuild | None = None
+
+    def result(self) -> BookBuild:
+        if self._result is None:
+            try:
+                rc = self.proc.wait(timeout=max(1.0, BUILD_TIMEOUT - self.elapsed()))
+            except subprocess.TimeoutExpired:
+                self.stop()
+                rc = -1
+            log = self.logfile.read_text(errors="replace")
+            self._result = BookBuild(rc, log, self.output / "_build" / "html", self.elapsed())
+        return self._result
+
+    def elapsed(self) -> float:
+        return time.monotonic() - self.t0
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            with contextlib.suppress(subprocess.TimeoutExpired):
+                self.proc.wait(timeout=30)
+            if self.proc.poll() is None:
+                self.proc.kill()
+
+
+_BUILD_KEY = pytest.StashKey["_Build | None"]()
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _start_book_build_early(request, tmp_path_factory):
+    """Start the build at once if any selected test needs it (see the module docstring)."""
+    build = None
+    if any("book_build" in getattr(item, "fixturenames", ()) for item in request.session.items):
+        build = _Build(tmp_path_factory.mktemp("book"))
+    request.config.stash[_BUILD_KEY] = build
+    yield
+    if build is not None:
+        build.stop()
+
+
+@pytest.fixture(scope="session")
+def book_build(request, tmp_path_factory) -> BookBuild:
+    """The result of building the book from this working tree into a temporary folder."""
+    build = request.config.stash.get(_BUILD_KEY, None)
+    if build is None:
+        build = _Build(tmp_path_factory.mktemp("book"))
+        request.config.stash[_BUILD_KEY] = build
+    return build.result()
+
+
+@pytest.fixture(scope="session")
+def built_html(book_build) -> Path:
+    """The built HTML folder; fails (not skips) when the build left no index.html."""
+    index = book_build.html / "index.html"
+    if not index.exists():
+        pytest.fail("the book build left no index.html:\n" + book_build.log[-5000:])
+    return book_build.html
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args) -> None:
+        pass
+
+
+@contextlib.contextmanager
+def serve(directory: Path):
+    """Serve ``directory`` on 127.0.0.1 at a free port; yields the base URL."""
+    handler = functools.partial(_QuietHandler, directory=str(directory))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+@pytest.fixture(scope="session")
+def book_url(built_html):
+    with serve(built_html) as url:
+        yield url
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Headless Debian Chromium through playwright."""
+    if not Path(CHROMIUM).exists():
+        pytest.fail(
+            f"{CHROMIUM} not found: install Debian's chromium (apt-get install -y chromium) "
+            "or set DUALARM_CHROMIUM; the browser tests never download a browser"
+        )
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            yield b
+        finally:
+            b.close()

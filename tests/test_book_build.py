@@ -1,0 +1,75 @@
+"""The HTML book builds with no warning (-W -n), from every chapter, with vendored assets only."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+pytestmark = [pytest.mark.book, pytest.mark.timeout(3600)]
+
+# Anything a built page could load from another host: a src/href with a scheme and a host.
+_REMOTE_ASSET = re.compile(
+    r"""<(?:script|link|img|iframe)\b[^>]*?\b(?:src|href)=["'](?:https?:)?//"""
+)
+
+
+def test_build_has_no_warnings(book_build):
+    """`jupyter-book build . -W -n --keep-going` exits 0 and leaves no execution reports."""
+    reports = book_build.html / "reports"
+    failed = sorted(p.name for p in reports.glob("*")) if reports.exists() else []
+    if book_build.returncode != 0 or failed:
+        lines = "\n".join(book_build.warnings) or book_build.log[-4000:]
+        detail = ""
+        for name in failed:
+            detail += f"\n--- {reports / name} ---\n" + (reports / name).read_text()[-3000:]
+        pytest.fail(
+            f"book build exited {book_build.returncode} after {book_build.seconds:.0f} s\n"
+            f"{lines}{detail}",
+            pytrace=False,
+        )
+    assert (book_build.html / "index.html").exists()
+
+
+def test_every_chapter_is_built(built_html):
+    """only_build_toc_files would silently skip a chapter the TOC misses: check none is."""
+    missing = [
+        str(md.relative_to(ROOT))
+        for md in sorted((ROOT / "book").glob("*.md"))
+        if not (built_html / "book" / (md.stem + ".html")).exists()
+    ]
+    assert not missing, f"chapters not in the built book (add them to _toc.yml): {missing}"
+
+
+def test_pages_load_nothing_from_other_hosts(built_html):
+    """No script, stylesheet, image or frame in any page points at another host."""
+    offenders = {}
+    for page in sorted(built_html.rglob("*.html")):
+        rel = page.relative_to(built_html)
+        if rel.parts[0] in ("_static", "_sources"):
+            continue
+        hits = _REMOTE_ASSET.findall(page.read_text(errors="replace"))
+        if hits:
+            offenders[str(rel)] = hits[:3]
+    assert not offenders, f"pages that reference remote assets: {offenders}"
+
+
+def test_vendored_assets_are_in_the_book(built_html):
+    static = built_html / "_static"
+    manifest = json.loads((static / "MANIFEST.json").read_text())
+    assert set(manifest["npm"]) == {"mathjax", "requirejs", "html-manager"}
+    for rel in (
+        "mathjax/es5/tex-chtml.js",
+        "requirejs/require.js",
+        "html-manager/dist/embed-amd.js",
+        "widgets-setup.js",
+        "viser-client/index.html",
+    ):
+        assert (static / rel).is_file(), rel
+    # the favicon spares the browser a request for /favicon.ico (a 404 and a console error)
+    intro = (built_html / "book" / "intro.html").read_text()
+    assert 'rel="icon"' in intro
