@@ -28,7 +28,6 @@ import html as _html
 import io
 import math
 import threading
-import time
 
 import numpy as np
 
@@ -41,6 +40,7 @@ __all__ = [
     "NODE_NAMES",
     "FORCE_SCALE",
     "start_server",
+    "stop_server",
     "Scene3D",
     "Replay",
     "replay",
@@ -91,18 +91,41 @@ def _node_names(forces: bool) -> tuple[str, ...]:
 NODE_NAMES: tuple[str, ...] = _node_names(True)
 
 
+@contextlib.contextmanager
+def _quiet(enabled: bool = True):
+    """Silence viser's banners (printed with rich, which bypasses sys.stdout in a notebook)."""
+    if not enabled:
+        yield
+        return
+    import rich
+
+    console = rich.get_console()
+    before = console.quiet
+    console.quiet = True
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):
+            yield
+    finally:
+        console.quiet = before
+
+
 def start_server(port: int = 0, quiet: bool = True):
     """A :class:`viser.ViserServer` on 127.0.0.1 only (never 0.0.0.0), ``port=0``: a free one.
 
-    ``quiet`` swallows the banner viser prints. Stop it with ``server.stop()``.
+    ``quiet`` swallows the banner viser prints. Stop it with :func:`stop_server` (quiet) or
+    ``server.stop()``.
     """
     import viser
 
-    buf = io.StringIO()
-    ctx = contextlib.redirect_stdout(buf) if quiet else contextlib.nullcontext()
-    with ctx:
+    with _quiet(quiet):
         server = viser.ViserServer(host="127.0.0.1", port=port, verbose=not quiet)
     return server
+
+
+def stop_server(server, quiet: bool = True) -> None:
+    """``server.stop()`` without its "Server stopped" line."""
+    with _quiet(quiet):
+        server.stop()
 
 
 def _arrow_points(origin: np.ndarray, vec: np.ndarray) -> np.ndarray:
@@ -354,7 +377,7 @@ def replay(result: SimResult, port: int = 0, forces: bool = True):
     """A live viewer of ``result`` on 127.0.0.1: returns (server, scene, replay).
 
     Open ``http://127.0.0.1:{server.get_port()}`` or show :func:`iframe` in a notebook; close
-    with ``replay.close(); server.stop()``.
+    with ``replay.close(); stop_server(server)``.
     """
     server = start_server(port)
     scene = Scene3D(server, result.scenario.system, forces=forces)
@@ -380,7 +403,7 @@ def _recorded(result: SimResult, fps: float, forces: bool, speed: float):
             ser.insert_sleep(1.0 / fps)
         return ser, server
     except BaseException:
-        server.stop()
+        stop_server(server)
         raise
 
 
@@ -393,7 +416,7 @@ def record(result: SimResult, fps: float = 25.0, forces: bool = True, speed: flo
     try:
         return ser.serialize()
     finally:
-        server.stop()
+        stop_server(server)
 
 
 def recording_html(
@@ -407,7 +430,7 @@ def recording_html(
     try:
         return ser.as_html()
     finally:
-        server.stop()
+        stop_server(server)
 
 
 def show_recording(result: SimResult, height: int = 460, **kwargs):
@@ -418,15 +441,9 @@ def show_recording(result: SimResult, height: int = 460, **kwargs):
     from IPython.display import HTML
 
     page = _html.escape(recording_html(result, **kwargs), quote=True)
+    # Wrapped in a div: IPython warns about a bare <iframe> in HTML.
     return HTML(
-        f'<iframe class="dualarm-replay" title="3D replay" srcdoc="{page}" width="100%" '
-        f'height="{height}" style="border:1px solid #ddd"></iframe>'
+        f'<div class="dualarm-replay-box"><iframe class="dualarm-replay" title="3D replay" '
+        f'srcdoc="{page}" width="100%" height="{height}" style="border:1px solid #ddd">'
+        "</iframe></div>"
     )
-
-
-def _wait_listening(server, timeout: float = 5.0) -> None:  # pragma: no cover - helper
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout:
-        if server.get_port():
-            return
-        time.sleep(0.05)

@@ -367,7 +367,9 @@ class GainExplorer(w.VBox):
         self.sliders = {k: _make_slider(k, v) for k, v in self.base.items()}
         self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width="900px"))
         self.status = w.HTML(value="<i>not run yet</i>")
-        self.reset_button = w.Button(description="paper values", icon="undo")
+        self.reset_button = w.Button(
+            description="back to the paper's values", layout=w.Layout(width="16em")
+        )
         self.last: ExplorerOutput | None = None
         self._hold = False
         for s in self.sliders.values():
@@ -382,6 +384,7 @@ class GainExplorer(w.VBox):
             ]
         )
         super().__init__([cols, self.status, self.image])
+        self.add_class("dualarm-explorer")
         if run:
             self.update()
 
@@ -486,6 +489,7 @@ class StaticGrid(w.VBox):
         )
         self.link = w.jslink((self.selector, "index"), (self.stack, "selected_index"))
         super().__init__([self.selector, self.stack])
+        self.add_class("dualarm-static-grid")
 
 
 def static_grid(
