@@ -68,6 +68,8 @@ sphinx:
   # manager and the viser client into _vendor/ before the build (no-op when current).
   local_extensions:
     vendor_assets: tools/
+    # tools/paper_eqnums.py: an equation labelled eq-13 is numbered (13), the paper's number.
+    paper_eqnums: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -83,6 +85,7 @@ sphinx:
       - sphinx_comments
       - sphinxcontrib.bibtex
       - vendor_assets
+      - paper_eqnums
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.
@@ -103,6 +106,7 @@ sphinx:
       use_fullscreen_button: true
       home_page_in_toc: true
     numfig: true
-    math_numfig: true
+    # Equation numbers come from tools/paper_eqnums.py (the paper's), not from the toc.
+    math_numfig: false
     math_eqref_format: "({number})"
     suppress_warnings: ["myst.domains"]
