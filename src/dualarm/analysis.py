@@ -1,0 +1,511 @@
+"""Numerical companions of chapters 2-4: the structural properties of the model, on the scenario.
+
+The paper states Properties 1-9 in general; this module evaluates them on the Section IV
+scenario so that the book can show numbers and figures instead of claims:
+
+* :func:`arm_inertia_bounds`: Property 1 for one arm, over its whole joint space.
+* :func:`skew_defect`: Properties 2, 5 and 8 (is ``Mdot - 2C`` skew symmetric?), with ``Mdot``
+  by a central difference along the motion.
+* :func:`path_states`: the desired motion (38) lifted to joint space on the constraint manifold.
+* :func:`path_spectra`: eigenvalues of M_i (34), M (13) and H (19), and the singular values of J_q
+  (17) along the path.
+  (The constants of Properties 4 and 7 over the path are :func:`dualarm.bounds.inertia_bounds`.)
+* :func:`scenario_table`: every number of Section IV, as a Markdown table.
+* :func:`compare_with_threebody`: the accelerations and multipliers of the joint-space model
+  (12) against the independent three-body model, along a path.
+* :func:`condition_along_circle`: the condition number of J_q for the object resting anywhere on
+  the upper half of the circle, which shows where the coordinates r_p = [x, theta] break down.
+
+All functions take plain numbers or the frozen parameter classes of :mod:`dualarm.params` and
+:mod:`dualarm.scenario`, and return arrays or small frozen records.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .arm import arm_dynamics_kernel
+from .closed_chain import chain_dynamics, grasp_jacobian
+
+__all__ = [
+    "ArmInertiaBounds",
+    "arm_inertia_bounds",
+    "directional_rate",
+    "skew_defect",
+    "PathStates",
+    "path_states",
+    "PathSpectra",
+    "path_spectra",
+    "jq_factors",
+    "CircleConditions",
+    "condition_along_circle",
+    "ThreeBodyComparison",
+    "compare_with_threebody",
+    "scenario_table",
+]
+
+
+# --------------------------------------------------------------------------------------------
+# Property 1 for one arm
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ArmInertiaBounds:
+    """Extreme eigenvalues of one arm's M_i(q) (34) over its whole joint space (Property 1).
+
+    Attributes
+    ----------
+    k_lo, k_hi : float
+        k_i' = min lambda_min(M_i) and k_i'' = max lambda_max(M_i) over the grid [kg m^2].
+    q_lo, q_hi : ndarray (2,)
+        (q_i2, q_i3) [rad] where they are attained.
+    q2, q3 : ndarray (n,)
+        The grid of q_i2 and q_i3 in [-pi, pi].
+    lam_min, lam_max : ndarray (n, n)
+        lambda_min and lambda_max of M_i on the grid, indexed [q2 index, q3 index].
+    """
+
+    k_lo: float
+    k_hi: float
+    q_lo: np.ndarray
+    q_hi: np.ndarray
+    q2: np.ndarray
+    q3: np.ndarray
+    lam_min: np.ndarray
+    lam_max: np.ndarray
+
+
+def arm_inertia_bounds(beta_i, Li, n: int = 181) -> ArmInertiaBounds:
+    """Property 1 for one arm: the range of the eigenvalues of M_i(q) of (34) over all q.
+
+    M_i depends on q_i2 and q_i3 only (through cos q_i2, cos q_i3, cos(q_i2 + q_i3)), and
+    periodically, so a grid over [-pi, pi]^2 covers the whole joint space: the bounds k_i', k_i''
+    hold for every configuration, not just for a finite workspace.
+
+    Parameters
+    ----------
+    beta_i : array_like (6,)
+        The arm's parameters of (35).
+    Li : array_like (3,)
+        Link lengths [m].
+    n : int
+        Grid points per angle (the extremes sit at 0 or pi for the paper's arm; an odd n
+        contains both).
+
+    Returns
+    -------
+    ArmInertiaBounds
+    """
+    beta_i = np.asarray(beta_i, dtype=float)
+    Li = np.asarray(Li, dtype=float)
+    grid = np.linspace(-np.pi, np.pi, n)
+    lam_min = np.empty((n, n))
+    lam_max = np.empty((n, n))
+    zero = np.zeros(3)
+    for a, q2 in enumerate(grid):
+        for b, q3 in enumerate(grid):
+            M, _, _ = arm_dynamics_kernel(np.array([0.0, q2, q3]), zero, beta_i, Li, 0.0)
+            lam = np.linalg.eigvalsh(M)
+            lam_min[a, b] = lam[0]
+            lam_max[a, b] = lam[-1]
+    ia = np.unravel_index(np.argmin(lam_min), lam_min.shape)
+    ib = np.unravel_index(np.argmax(lam_max), lam_max.shape)
+    return ArmInertiaBounds(
+        k_lo=float(lam_min[ia]), k_hi=float(lam_max[ib]),
+        q_lo=np.array([grid[ia[0]], grid[ia[1]]]), q_hi=np.array([grid[ib[0]], grid[ib[1]]]),
+        q2=grid, q3=grid, lam_min=lam_min, lam_max=lam_max,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Properties 2, 5, 8: skew symmetry
+# --------------------------------------------------------------------------------------------
+
+def directional_rate(fun, q, qd, h: float = 1e-6) -> np.ndarray:
+    """d/dt fun(q(t)) = sum_j (d fun / d q_j) qd_j, by a central difference along ``qd``.
+
+    Parameters
+    ----------
+    fun : callable
+        q -> array (for instance q -> M(q)).
+    q, qd : ndarray
+        Configuration and rates.
+    h : float
+        Step in time units (the difference quotient is (fun(q + h qd) - fun(q - h qd)) / 2h).
+    """
+    q = np.asarray(q, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    return (np.asarray(fun(q + h * qd)) - np.asarray(fun(q - h * qd))) / (2.0 * h)
+
+
+def skew_defect(inertia, C, q, qd, h: float = 1e-6) -> tuple[np.ndarray, float]:
+    """N = Mdot - 2C and its relative symmetric part ||N + N^T|| / ||N|| (Properties 2, 5, 8).
+
+    Parameters
+    ----------
+    inertia : callable
+        q -> M(q) (or H(q)); Mdot is taken along qd with :func:`directional_rate`.
+    C : ndarray (n, n)
+        The Coriolis matrix at (q, qd).
+    q, qd : ndarray (n,)
+
+    Returns
+    -------
+    N : ndarray (n, n)
+    defect : float
+        0 for an exactly skew-symmetric N; of the order of the finite-difference error
+        (about 1e-9) when the property holds.
+    """
+    N = directional_rate(inertia, q, qd, h) - 2.0 * np.asarray(C)
+    scale = max(np.linalg.norm(N), 1e-300)
+    return N, float(np.linalg.norm(N + N.T) / scale)
+
+
+# --------------------------------------------------------------------------------------------
+# The desired path in joint space
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PathStates:
+    """The desired motion (38) on the constraint manifold, sampled in time.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+        Times [s].
+    rp, rpd : ndarray (N, 2)
+        r_pd = [x_d, theta_d] [m, rad] and its rate [m/s, rad/s].
+    q, qd : ndarray (N, 6)
+        The joint angles and rates of both robots (elbow up, DESIGN.md section 1).
+    """
+
+    t: np.ndarray
+    rp: np.ndarray
+    rpd: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+
+
+def _scenario(scenario):
+    if scenario is None:
+        from .scenario import paper_scenario
+
+        return paper_scenario()
+    return scenario
+
+
+def path_states(scenario=None, t=None) -> PathStates:
+    """Joint-space states along the desired path (38), one period (8 s) by default.
+
+    Each sample puts the object exactly at [x_d(t), theta_d(t)] on the circle with the desired
+    rates, through ``dualarm.plant.manifold_state`` (inverse kinematics of both arms and
+    qd = J_q^{-1} [0, 0, 0, 0, xd_d, thetad_d]).
+
+    Parameters
+    ----------
+    scenario : Scenario, optional
+        Default :func:`dualarm.scenario.paper_scenario`.
+    t : array_like, optional
+        Times [s]; default 161 samples over [0, 8] s.
+    """
+    from .plant import manifold_state
+    from .scenario import desired_motion
+
+    sc = _scenario(scenario)
+    t = np.linspace(0.0, 8.0, 161) if t is None else np.asarray(t, dtype=float).reshape(-1)
+    traj = sc.trajectory.vector
+    sysm = sc.system
+    d3 = sysm.geometry.d3
+    rp = np.empty((t.size, 2))
+    rpd = np.empty((t.size, 2))
+    q = np.empty((t.size, 6))
+    qd = np.empty((t.size, 6))
+    for k, tk in enumerate(t):
+        r, rd, _ = desired_motion(float(tk), traj, d3)
+        rp[k], rpd[k] = r, rd
+        q[k], qd[k] = manifold_state(r, rd, sysm.lengths, sysm.geom)
+    return PathStates(t=t, rp=rp, rpd=rpd, q=q, qd=qd)
+
+
+# --------------------------------------------------------------------------------------------
+# Spectra along the path: M_i (34), M (13), H (19), J_q (17)
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PathSpectra:
+    """Eigenvalues and singular values along a sampled path.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+    arm : ndarray (N, 2, 2)
+        [k, i, 0/1] = lambda_min / lambda_max of M_i(q_i) (34) of robot i+1 [kg m^2].
+    chain : ndarray (N, 2)
+        lambda_min, lambda_max of the closed-chain M(q) of (13) [kg m^2].
+    H : ndarray (N, 2)
+        lambda_min, lambda_max of H = J_q^{-T} M J_q^{-1} of (19) (mixed units: the force rows
+        of r are in the units of Phi, the motion rows in m and rad).
+    sigma : ndarray (N, 2)
+        sigma_min, sigma_max of J_q (17).
+    cond_factors : ndarray (N, 3)
+        cond(A_1), cond(A_2) and cond(S) of the factorisation J_q = S blockdiag(A_1, A_2)
+        (see :func:`jq_factors`).
+    """
+
+    t: np.ndarray
+    arm: np.ndarray
+    chain: np.ndarray
+    H: np.ndarray
+    sigma: np.ndarray
+    cond_factors: np.ndarray
+
+    @property
+    def cond(self) -> np.ndarray:
+        """Condition number sigma_max / sigma_min of J_q along the path."""
+        return self.sigma[:, 1] / self.sigma[:, 0]
+
+
+def path_spectra(states: PathStates, system=None) -> PathSpectra:
+    """Eigenvalues of M_1, M_2 (34), M (13), H (19) and singular values of J_q (17) along a path.
+
+    Parameters
+    ----------
+    states : PathStates
+        From :func:`path_states`.
+    system : System, optional
+        The plant (default the paper's).
+    """
+    from .params import System
+    from .reduced import reduced_dynamics, transformation_jacobian
+
+    sysm = System() if system is None else system
+    beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
+    n = states.t.size
+    arm = np.empty((n, 2, 2))
+    chain = np.empty((n, 2))
+    H = np.empty((n, 2))
+    sigma = np.empty((n, 2))
+    factors = np.empty((n, 3))
+    for k in range(n):
+        q, qd = states.q[k], states.qd[k]
+        factors[k] = [np.linalg.cond(a) for a in jq_factors(q, lengths, geom)]
+        for i in range(2):
+            Mi, _, _ = arm_dynamics_kernel(q[3 * i:3 * i + 3], qd[3 * i:3 * i + 3],
+                                           beta[2 + 6 * i:8 + 6 * i], lengths[i], geom[4])
+            lam = np.linalg.eigvalsh(Mi)
+            arm[k, i] = lam[0], lam[-1]
+        M, _, _ = chain_dynamics(q, qd, beta, lengths, geom)
+        lam = np.linalg.eigvalsh(M)
+        chain[k] = lam[0], lam[-1]
+        Hk, _, _ = reduced_dynamics(q, qd, beta, lengths, geom)
+        lam = np.linalg.eigvalsh(0.5 * (Hk + Hk.T))
+        H[k] = lam[0], lam[-1]
+        sv = np.linalg.svd(transformation_jacobian(q, lengths, geom), compute_uv=False)
+        sigma[k] = sv[-1], sv[0]
+    return PathSpectra(t=states.t, arm=arm, chain=chain, H=H, sigma=sigma, cond_factors=factors)
+
+
+def jq_factors(q, lengths, geom) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A_1, A_2 and S with J_q = S blockdiag(A_1, A_2) (17).
+
+    J_q q-dot first turns the joint rates into the object velocities each robot's grasp gives,
+    pd_i = A_i qd_i (5); S (6, 6) then maps [pd_1; pd_2] to r-dot = [their difference; the
+    alpha-weighted rate of Phi_0; x-dot; theta-dot]. A_i carries the arms' own singularities,
+    S those of the choice of coordinates (it depends only on J_c, i.e. on where on the circle
+    the object is, and on alpha).
+    """
+    from .reduced import transformation_jacobian
+
+    A1 = grasp_jacobian(1, q[0:3], lengths[0])
+    A2 = grasp_jacobian(2, q[3:6], lengths[1])
+    blk = np.zeros((6, 6))
+    blk[0:3, 0:3] = A1
+    blk[3:6, 3:6] = A2
+    S = np.linalg.solve(blk.T, transformation_jacobian(q, lengths, geom).T).T
+    return A1, A2, S
+
+
+# --------------------------------------------------------------------------------------------
+# The condition of J_q around the circle
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class CircleConditions:
+    """Condition numbers of J_q = S blockdiag(A_1, A_2) (17) around the circle.
+
+    Attributes
+    ----------
+    x : ndarray (N,)
+        Object positions [m].
+    jq, arm1, arm2, S : ndarray (N,)
+        cond(J_q), cond(A_1), cond(A_2), cond(S); inf where the state cannot be built
+        (|x| >= d3, or a hand out of reach).
+    """
+
+    x: np.ndarray
+    jq: np.ndarray
+    arm1: np.ndarray
+    arm2: np.ndarray
+    S: np.ndarray
+
+
+def condition_along_circle(x, system=None) -> CircleConditions:
+    """cond(J_q) (17) and its factors for the object at rest at x on the upper half circle.
+
+    The object sits at (x, sqrt(d3^2 - x^2)) with theta = -asin(x / d3), the orientation of (38),
+    and both arms elbow up. As |x| -> d3 the circle's tangent turns vertical, x stops changing
+    along the motion, and S (hence J_q) loses rank: cond(S) grows like 1 / sin(phi).
+
+    Parameters
+    ----------
+    x : array_like
+        Positions [m].
+    system : System, optional
+    """
+    from .params import System
+    from .plant import manifold_state
+    from .reduced import transformation_jacobian
+
+    sysm = System() if system is None else system
+    d3 = sysm.geometry.d3
+    x = np.asarray(x, dtype=float).reshape(-1)
+    out = np.full((4, x.size), np.inf)
+    for k, xk in enumerate(x):
+        if abs(xk) >= d3:
+            continue
+        try:
+            q, _ = manifold_state(np.array([xk, -np.arcsin(xk / d3)]), np.zeros(2),
+                                  sysm.lengths, sysm.geom)
+        except ValueError:
+            continue
+        out[0, k] = np.linalg.cond(transformation_jacobian(q, sysm.lengths, sysm.geom))
+        out[1:, k] = [np.linalg.cond(a) for a in jq_factors(q, sysm.lengths, sysm.geom)]
+    return CircleConditions(x=x, jq=out[0], arm1=out[1], arm2=out[2], S=out[3])
+
+
+# --------------------------------------------------------------------------------------------
+# The joint-space model (12) against the three-body model
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ThreeBodyComparison:
+    """The plant (12) and the three-body model at the same states and torques.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+    tau : ndarray (N, 6)
+        The joint torques applied [N m].
+    f_chain : ndarray (N, 4)
+        f = [f_int; f_n] as the multipliers of (12) (``dualarm.plant.constrained_accelerations``).
+    f_three : ndarray (N, 4)
+        f_int of (10) from the three-body grasp wrenches F_1, F_2, and its contact multiplier f_n
+        (``dualarm.threebody.threebody_solve``).
+    qdd_error, f_error : ndarray (N,)
+        Relative differences ||a - b|| / ||b|| of the accelerations and of the forces.
+    """
+
+    t: np.ndarray
+    tau: np.ndarray
+    f_chain: np.ndarray
+    f_three: np.ndarray
+    qdd_error: np.ndarray
+    f_error: np.ndarray
+
+
+def compare_with_threebody(states: PathStates, scenario=None, noise: float = 20.0,
+                           seed: int = 0) -> ThreeBodyComparison:
+    """Solve the joint-space model (12) and the three-body model at each state of a path.
+
+    The torque at each sample is the static torque that would hold the desired force,
+    tau = G(q) + D(q)^T f_d(t) (38), plus independent Gaussian noise of standard deviation
+    ``noise`` [N m] on each joint, so that the forces and accelerations are generic.
+    """
+    from .closed_chain import constraint_jacobian
+    from .plant import constrained_accelerations
+    from .scenario import desired_force
+    from .threebody import threebody_solve
+
+    sc = _scenario(scenario)
+    sysm = sc.system
+    beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
+    rng = np.random.default_rng(seed)
+    n = states.t.size
+    tau = np.empty((n, 6))
+    f_chain = np.empty((n, 4))
+    f_three = np.empty((n, 4))
+    qdd_err = np.empty(n)
+    for k in range(n):
+        q, qd = states.q[k], states.qd[k]
+        _, _, G = chain_dynamics(q, qd, beta, lengths, geom)
+        fd = desired_force(float(states.t[k]), sc.trajectory.vector)
+        tau[k] = G + constraint_jacobian(q, lengths, geom).T @ fd + noise * rng.normal(size=6)
+        qdd, f_chain[k] = constrained_accelerations(q, qd, tau[k], np.zeros(6), beta, lengths,
+                                                    geom)
+        sol = threebody_solve(q, qd, tau[k], beta, lengths, geom)
+        f_three[k] = sol.f
+        qdd_err[k] = np.linalg.norm(qdd - sol.qdd) / np.linalg.norm(sol.qdd)
+    f_err = np.linalg.norm(f_chain - f_three, axis=1) / np.linalg.norm(f_three, axis=1)
+    return ThreeBodyComparison(t=states.t, tau=tau, f_chain=f_chain, f_three=f_three,
+                               qdd_error=qdd_err, f_error=f_err)
+
+
+# --------------------------------------------------------------------------------------------
+# Section IV in numbers
+# --------------------------------------------------------------------------------------------
+
+def _v(values, fmt: str = "g") -> str:
+    return "[" + ", ".join(format(float(v), fmt) for v in np.ravel(values)) + "]"
+
+
+def scenario_table(scenario=None) -> str:
+    """Every number of the Section IV scenario as a Markdown table (quantity, symbol, value, unit).
+
+    The values are read from the scenario's frozen dataclasses, so the table shows what the code
+    actually uses (change the scenario and the table follows).
+    """
+    sc = _scenario(scenario)
+    sysm, unc, dist, gains, traj = (sc.system, sc.uncertainty, sc.disturbances, sc.gains,
+                                    sc.trajectory)
+    links = sysm.arm1.links
+    geo = sysm.geometry
+    w_x, w_f = traj.x_omega / np.pi, traj.fn_omega / np.pi
+    rows = [
+        ("link masses (each robot)", "$m_{i1}, m_{i2}, m_{i3}$", _v([lk.m for lk in links]), "kg"),
+        ("link inertias", "$I_{i1}, I_{i2}, I_{i3}$", _v([lk.I for lk in links]), "kg m²"),
+        ("centres of mass", "$l_{ic1}, l_{ic2}, l_{ic3}$", _v([lk.lc for lk in links]), "m"),
+        ("link lengths", "$L_{i1}, L_{i2}, L_{i3}$", _v([lk.L for lk in links]), "m"),
+        ("lumped parameters (35)", r"$\beta_i$", _v(sysm.arm1.beta, ".4g"), "kg m², kg m"),
+        ("object mass, inertia", "$m_0, I_0$", _v(sysm.obj.beta), "kg, kg m²"),
+        ("bases at $(-d_1, 0)$, $(d_2, 0)$", "$d_1, d_2$", _v([geo.d1, geo.d2]), "m"),
+        ("radius of the circle (37)", "$d_3$", f"{geo.d3:g}", "m"),
+        ("load sharing (10)", r"$\alpha$", f"{geo.alpha:g}", "-"),
+        ("gravity, along $-Y$", "$g$", f"{geo.g:g}", "m/s²"),
+        ("robot disturbance", r"$\tilde f_i(t)$",
+         f"{_v(dist.arm_amplitude)} sin({dist.omega / np.pi:g}π t)", "N, N, N m"),
+        ("object disturbance", r"$\tilde f_0(t)$",
+         f"{_v(dist.object_amplitude)} sin({dist.omega / np.pi:g}π t)", "N, N, N m"),
+        ("estimates", r"$\hat\beta_i$; $\hat\beta_0$",
+         f"{_v(unc.beta_hat_arm)}; {_v(unc.beta_hat_object)}", "as $\\beta$"),
+        ("parameter error bounds (7)", r"$\delta\beta_i$; $\delta\beta_0$",
+         f"{_v(unc.delta_beta_arm)}; {_v(unc.delta_beta_object)}", "as $\\beta$"),
+        ("disturbance bounds (7)", r"$\delta\tilde f_i$; $\delta\tilde f_0$",
+         f"{_v(unc.delta_f_arm)}; {_v(unc.delta_f_object)}", "N, N, N m"),
+        ("desired position (38)", "$x_d(t)$", f"{-traj.x_amp:g} cos({w_x:g}π t)", "m"),
+        ("desired orientation (38)", r"$\theta_d(t)$", r"$-\arcsin(x_d / d_3)$", "rad"),
+        ("desired internal force (38)", r"$f_{int,d}$", "[0, 0, 0]", "N, N, N m"),
+        ("desired contact force (38)", "$f_{nd}(t)$",
+         f"{traj.fn_mean:g} {'-' if traj.fn_amp < 0 else '+'} {abs(traj.fn_amp):g} "
+         f"sin({w_f:g}π t)", "N"),
+        ("force weights (22)", "$K_f$", f"diag{_v(gains.Kf_vector)}", "1/kg"),
+        ("position gains (22)", "$K_p$", f"diag{_v(gains.Kp_vector)}", "1/s"),
+        ("reaching gain (24)", "$R$", f"diag{_v(np.diag(gains.R_matrix))}", "mixed"),
+        ("switching gain (24)", r"$\epsilon$", f"{gains.eps:g}", "as $T$"),
+        ("boundary layers", r"$\Delta$", _v(gains.Delta_vector), "as $s$"),
+        ("control period (our choice)", "$T_s$", f"{sc.Ts * 1e3:g}", "ms"),
+    ]
+    lines = ["| quantity | symbol | value | unit |", "|---|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    return "\n".join(lines)

@@ -1,0 +1,179 @@
+"""Each exercise check accepts the right answer (worked out by hand here) and rejects wrong ones."""
+
+from math import asin, sqrt
+
+import numpy as np
+import pytest
+
+from dualarm import exercises as ex
+
+
+def _ok(res):
+    assert isinstance(res, ex.CheckResult)
+    assert res.correct, res.message
+    assert repr(res).startswith("Right.")
+
+
+def _wrong(res):
+    assert isinstance(res, ex.CheckResult)
+    assert not res.correct, res.message
+    assert repr(res).startswith("Not yet.")
+    assert res.message  # says why
+
+
+def test_check_result_renders_markdown():
+    assert "Right" in ex.CheckResult(True, "x")._repr_markdown_()
+    assert "Not yet" in ex.CheckResult(False, "x")._repr_markdown_()
+    assert not ex.CheckResult(False, "x")
+
+
+# ---------------------------------------------------------------- chapter 1
+
+
+def test_ch1_robot2_pose():
+    y = sqrt(0.7**2 - 0.5**2)
+    theta = -asin(-0.5 / 0.7)  # 0.7956 rad
+    _ok(ex.check_ch1_robot2_pose([1.5, y, -theta]))
+    _ok(ex.check_ch1_robot2_pose((1.5, 0.4899, -0.7956)))
+    _wrong(ex.check_ch1_robot2_pose([-1.5, y, -theta]))  # forgot the mirror in x
+    _wrong(ex.check_ch1_robot2_pose([1.5, y, theta]))  # forgot the mirror in theta
+    _wrong(ex.check_ch1_robot2_pose([-0.5, y, theta]))  # the world pose of the object
+    _wrong(ex.check_ch1_robot2_pose(None))
+    _wrong(ex.check_ch1_robot2_pose([1.5, y]))
+    _wrong(ex.check_ch1_robot2_pose("1.5"))
+
+
+def test_ch1_peak_contact():
+    _ok(ex.check_ch1_peak_contact(75, 1.0))
+    _ok(ex.check_ch1_peak_contact(-75, 1))  # the sign of the magnitude is forgiven
+    _wrong(ex.check_ch1_peak_contact(25, 1.0))
+    _wrong(ex.check_ch1_peak_contact(50, 1.0))
+    _wrong(ex.check_ch1_peak_contact(75, 3.0))
+    _wrong(ex.check_ch1_peak_contact(75, 5.0))  # a later peak, not the first
+    _wrong(ex.check_ch1_peak_contact(None, None))
+    _wrong(ex.check_ch1_peak_contact(75, None))
+
+
+# ---------------------------------------------------------------- chapter 2
+
+
+def test_ch2_beta_tool():
+    # (35) by hand with m3 = 4 kg: 2+2+0.5 + 10(.25) + 10(.25) + 4(.01) + 10(1) + 4(1 + 1), ...
+    right = [27.54, 9.04, 0.54, 19.0, 9.0, 0.4]
+    _ok(ex.check_ch2_beta(right))
+    _ok(ex.check_ch2_beta(np.array(right) * (1 + 5e-4)))
+    _wrong(ex.check_ch2_beta([23.52, 7.02, 0.52, 17, 7, 0.2]))  # the unchanged arm
+    _wrong(ex.check_ch2_beta([25.54, 9.04, 0.54, 19.0, 9.0, 0.4]))  # m3 L2^2 forgotten in beta_1
+    _wrong(ex.check_ch2_beta([27.54, 9.04, 0.54, 19.0, 9.0]))
+    _wrong(ex.check_ch2_beta(None))
+
+
+def test_ch2_inertia_bounds():
+    # pinned values: eigenvalues of M_i at q_i2 = q_i3 = 0 for the tool arm (kg m^2)
+    _ok(ex.check_ch2_inertia_bounds(0.4022, 55.33))
+    _ok(ex.check_ch2_inertia_bounds(0.4040, 55.0))  # a coarse grid, within 1 %
+    _wrong(ex.check_ch2_inertia_bounds(55.33, 0.4022))  # swapped
+    _wrong(ex.check_ch2_inertia_bounds(0.4011, 44.17))  # the paper's arm
+    _wrong(ex.check_ch2_inertia_bounds(0.5, 55.33))
+    _wrong(ex.check_ch2_inertia_bounds(0.4022, None))
+
+
+def test_ch2_inertia_bounds_pinned_by_hand():
+    """The extreme eigenvalues sit at the stretched arm; compute them from (34) directly."""
+    from dualarm.arm import arm_dynamics
+
+    M, _, _ = arm_dynamics(
+        np.zeros(3), np.zeros(3), [27.54, 9.04, 0.54, 19.0, 9.0, 0.4], [1.0, 1.0, 0.2], 9.8
+    )
+    lam = np.linalg.eigvalsh(M)
+    _ok(ex.check_ch2_inertia_bounds(lam[0], lam[-1]))
+
+
+def test_ch2_edge_parameters():
+    # |beta - beta_hat| = [9.52, 3.02, 0.22, 7, 3, 0.1] against delta = [10, 4, 0.3, 7, 3, 0.1]
+    _ok(ex.check_ch2_edge_parameters({4, 5, 6}))
+    _ok(ex.check_ch2_edge_parameters([6, 5, 4]))
+    _wrong(ex.check_ch2_edge_parameters({3, 4, 5}))  # 0-based
+    _wrong(ex.check_ch2_edge_parameters({1, 4, 5, 6}))
+    _wrong(ex.check_ch2_edge_parameters({4, 5}))
+    _wrong(ex.check_ch2_edge_parameters({7}))
+    _wrong(ex.check_ch2_edge_parameters(None))
+    _wrong(ex.check_ch2_edge_parameters(4))
+
+
+# ---------------------------------------------------------------- chapter 3
+
+
+def test_ch3_static_grasp():
+    # weight 20 * 9.8 = 196 N, the disc pushes up 50 N, shared half and half
+    _ok(ex.check_ch3_static_grasp([0, 73, 0]))
+    _ok(ex.check_ch3_static_grasp([0, 73, 0], [0, 73, 0]))
+    _wrong(ex.check_ch3_static_grasp([0, 123, 0]))  # contact sign flipped
+    _wrong(ex.check_ch3_static_grasp([0, 98, 0]))  # contact force forgotten
+    _wrong(ex.check_ch3_static_grasp([0, 73, 0], [0, -73, 0]))
+    _wrong(ex.check_ch3_static_grasp(None))
+
+
+def test_ch3_squeeze():
+    fi = (10.0, 0.0, 0.0)
+    _ok(ex.check_ch3_static_grasp([10, 73, 0], [-10, 73, 0], f_int=fi))
+    _wrong(ex.check_ch3_static_grasp([10, 73, 0], [10, 73, 0], f_int=fi))
+    _wrong(ex.check_ch3_static_grasp([5, 73, 0], [-5, 73, 0], f_int=fi))
+
+
+def test_ch3_dof():
+    _ok(ex.check_ch3_dof(4))
+    _ok(ex.check_ch3_dof(2, n1=3, n2=3))
+    _wrong(ex.check_ch3_dof(5))  # surface forgotten
+    _wrong(ex.check_ch3_dof(2))  # object only
+    _wrong(ex.check_ch3_dof(None))
+    _wrong(ex.check_ch3_dof("four"))
+
+
+# ---------------------------------------------------------------- chapter 4
+
+
+def test_ch4_condition_top():
+    from dualarm.params import System
+    from dualarm.plant import manifold_state
+    from dualarm.reduced import transformation_jacobian
+
+    sysm = System()
+    q, _ = manifold_state([0.0, 0.0], [0.0, 0.0], sysm.lengths, sysm.geom)
+    sv = np.linalg.svd(transformation_jacobian(q, sysm.lengths, sysm.geom), compute_uv=False)
+    right = sv[0] / sv[-1]
+    assert 5.0 < right < 6.5  # pinned: 5.60 for the paper's scene
+    _ok(ex.check_ch4_condition_top(right))
+    _ok(ex.check_ch4_condition_top(5.60))
+    _wrong(ex.check_ch4_condition_top(right**2))
+    _wrong(ex.check_ch4_condition_top(1.0 / right))
+    _wrong(ex.check_ch4_condition_top(10.9))  # the worst point of the path, not the top
+    _wrong(ex.check_ch4_condition_top(None))
+
+
+def test_ch4_singular_x():
+    _ok(ex.check_ch4_singular_x(0.7))
+    _ok(ex.check_ch4_singular_x(-0.7))
+    _ok(ex.check_ch4_singular_x(0.695))
+    _wrong(ex.check_ch4_singular_x(0.0))
+    _wrong(ex.check_ch4_singular_x(0.5))
+    _wrong(ex.check_ch4_singular_x(1.0))
+    _wrong(ex.check_ch4_singular_x(None))
+
+
+@pytest.fixture(scope="module")
+def ratio():
+    from dualarm.bounds import inertia_bounds
+    from dualarm.scenario import paper_scenario
+
+    b = inertia_bounds(paper_scenario())
+    return b.kq_hi / b.kq_hi_paper
+
+
+def test_ch4_property4_ratio(ratio):
+    assert 2.0 < ratio < 3.0  # DESIGN.md section 2, item 7: "more than twice"
+    _ok(ex.check_ch4_property4_ratio(ratio))
+    _ok(ex.check_ch4_property4_ratio(round(ratio, 2)))
+    _wrong(ex.check_ch4_property4_ratio(1.0 / ratio))
+    _wrong(ex.check_ch4_property4_ratio(1.0))
+    _wrong(ex.check_ch4_property4_ratio(None))
