@@ -1,0 +1,66 @@
+"""tools/vendor_assets.py: pins, checksums and the up-to-date check (the download itself runs in
+every book build, see test_book_build.py)."""
+
+from __future__ import annotations
+
+import base64
+import hashlib
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def va():
+    spec = importlib.util.spec_from_file_location("vendor_assets", ROOT / "tools/vendor_assets.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["vendor_assets"] = mod  # dataclasses look their module up while it loads
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_sri_is_npm_integrity(va):
+    data = b"dualarm"
+    want = "sha512-" + base64.b64encode(hashlib.sha512(data).digest()).decode()
+    assert va._sri(data) == want
+
+
+@pytest.mark.parametrize(
+    ("version", "spec", "ok"),
+    [("1.0.15", "^1.0.1", True), ("1.0.0", "^1.0.1", False), ("2.0.0", "^1.0.1", False)],
+)
+def test_caret_range(va, version, spec, ok):
+    assert va._caret_ok(version, spec) is ok
+
+
+def test_widget_manager_pin_matches_installed_ipywidgets(va):
+    va._check_widget_versions()  # raises VendorError on a mismatch
+
+
+def test_pins_are_complete(va):
+    keys = {p.key for p in va.NPM_PINS}
+    assert keys == {"mathjax", "requirejs", "html-manager"}
+    for p in va.NPM_PINS:
+        assert p.integrity.startswith("sha512-") and p.version.count(".") == 2
+
+
+def test_empty_or_stale_folder_is_not_current(va, tmp_path):
+    assert not va.is_current(tmp_path)
+    manifest = va.expected_manifest()
+    (tmp_path / va.MANIFEST).write_text(json.dumps(manifest))
+    assert va.is_current(tmp_path)
+    manifest["npm"]["mathjax"]["version"] = "0.0.0"
+    (tmp_path / va.MANIFEST).write_text(json.dumps(manifest))
+    assert not va.is_current(tmp_path)
+
+
+def test_tarball_with_wrong_checksum_is_refused(va, tmp_path):
+    bogus = tmp_path / "x.tgz"
+    bogus.write_bytes(b"not the package")
+    with pytest.raises(va.VendorError, match="checksum"):
+        va._extract(va.NPM_PINS[0], bogus, tmp_path / "out")
