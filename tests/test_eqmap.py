@@ -1,0 +1,29 @@
+"""The equation map names only functions and tests that exist, and covers (1)-(38)."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from dualarm.eqmap import EQUATIONS, as_markdown, resolve
+
+TESTS = Path(__file__).parent
+
+
+def test_covers_every_equation_once():
+    assert [e.number for e in EQUATIONS] == [str(n) for n in range(1, 39)]
+
+
+@pytest.mark.parametrize("entry", EQUATIONS, ids=lambda e: f"eq{e.number}")
+def test_functions_and_tests_exist(entry):
+    assert entry.functions and entry.tests
+    for f in entry.functions:
+        assert callable(resolve(f)), f
+    for t in entry.tests:
+        file, _, name = t.partition("::")
+        text = (TESTS / file).read_text(encoding="utf-8")
+        assert re.search(rf"^def {re.escape(name)}\(", text, re.M), t
+
+
+def test_markdown_has_a_row_per_equation():
+    assert as_markdown().count("\n| (") == 38
