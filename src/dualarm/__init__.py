@@ -11,7 +11,7 @@ __version__ = "0.1.0"
 from .arm import arm_dynamics
 from .bounds import ReachingBound, reaching_time_bound
 from .scenario import DesiredTrajectory, Gains, Scenario, paper_scenario
-from .simulate import SimResult, simulate
+from .simulate import SimResult, simulate, simulate_batch
 
 __all__ = [
     "arm_dynamics",
@@ -20,6 +20,7 @@ __all__ = [
     "Gains",
     "DesiredTrajectory",
     "simulate",
+    "simulate_batch",
     "SimResult",
     "reaching_time_bound",
     "ReachingBound",

@@ -35,7 +35,7 @@ def _source_digest() -> str:
     h = hashlib.sha256()
     for path in sorted(Path(__file__).parent.glob("*.py")):
         text = path.read_bytes()
-        if path.name != "_jit.py" and b"@kernel" not in text:
+        if path.name not in ("_jit.py", "_linalg.py") and b"@kernel" not in text:
             continue
         h.update(path.name.encode())
         h.update(text)
@@ -56,3 +56,16 @@ def kernel(fn: F) -> F:
     if not JIT_ENABLED:
         return fn
     return _numba.njit(cache=True)(fn)  # type: ignore[return-value]
+
+
+def parallel_kernel(fn: F) -> F:
+    """Like :func:`kernel`, with ``parallel=True``: loops written ``for b in prange(n)`` run on
+    all cores (numba's threading layer). Only the batch drivers use it; without the JIT it is
+    the plain function and :data:`prange` is ``range``."""
+    if not JIT_ENABLED:
+        return fn
+    return _numba.njit(cache=True, parallel=True)(fn)  # type: ignore[return-value]
+
+
+#: ``numba.prange`` under the JIT, ``range`` without it.
+prange = _numba.prange if JIT_ENABLED else range

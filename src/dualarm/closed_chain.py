@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import kernel
-
+from ._linalg import dot
 from .arm import (
     arm_dynamics_kernel,
     arm_jacobian,
@@ -108,15 +108,29 @@ def object_pose_from_arm(i, qi, Li, geom):
 
 
 @kernel
+def _apply_L(i, X):
+    """L_i X for a (3, 3) X, in place: X itself for robot 1, rows 1 and 3 negated for robot 2."""
+    if i == 2:
+        for j in range(3):
+            X[0, j] = -X[0, j]
+            X[2, j] = -X[2, j]
+    return X
+
+
+@kernel
 def grasp_jacobian(i, qi, Li):
-    """A_i = L_i J_i (3, 3), pd = A_i qd_i, Eq. (5)."""
-    return L_MATRICES[i - 1] @ arm_jacobian(qi, Li)
+    """A_i = L_i J_i (3, 3), pd = A_i qd_i, Eq. (5).
+
+    L_1 = I and L_2 = diag(-1, 1, -1), so the product is J_i with, for robot 2, the x and theta
+    rows negated (computed that way: the same numbers as L_i @ J_i, without a matrix product).
+    """
+    return _apply_L(i, arm_jacobian(qi, Li))
 
 
 @kernel
 def grasp_jacobian_dot(i, qi, qdi, Li):
     """Adot_i = L_i Jdot_i (3, 3) (L_i constant), Eq. (5)."""
-    return L_MATRICES[i - 1] @ arm_jacobian_dot(qi, qdi, Li)
+    return _apply_L(i, arm_jacobian_dot(qi, qdi, Li))
 
 
 @kernel
@@ -178,8 +192,8 @@ def constraint_jacobian(q, lengths, geom):
     D = np.zeros((4, 6))
     D[0:3, 0:3] = A1
     D[0:3, 3:6] = -A2
-    D[3, 0:3] = alpha * (Jc1 @ A1)
-    D[3, 3:6] = (1.0 - alpha) * (Jc2 @ A2)
+    D[3, 0:3] = alpha * dot(Jc1, A1)
+    D[3, 3:6] = (1.0 - alpha) * dot(Jc2, A2)
     return D
 
 
@@ -199,20 +213,20 @@ def constraint_jacobian_dot(q, qd, lengths, geom):
     p2 = object_pose_from_arm(2, q2, lengths[1], geom)
     Jc1 = surface_jacobian(p1)
     Jc2 = surface_jacobian(p2)
-    Jc1d = surface_jacobian_dot(p1, A1 @ qd1)
-    Jc2d = surface_jacobian_dot(p2, A2 @ qd2)
+    Jc1d = surface_jacobian_dot(p1, dot(A1, qd1))
+    Jc2d = surface_jacobian_dot(p2, dot(A2, qd2))
     Dd = np.zeros((4, 6))
     Dd[0:3, 0:3] = A1d
     Dd[0:3, 3:6] = -A2d
-    Dd[3, 0:3] = alpha * (Jc1d @ A1 + Jc1 @ A1d)
-    Dd[3, 3:6] = (1.0 - alpha) * (Jc2d @ A2 + Jc2 @ A2d)
+    Dd[3, 0:3] = alpha * (dot(Jc1d, A1) + dot(Jc1, A1d))
+    Dd[3, 3:6] = (1.0 - alpha) * (dot(Jc2d, A2) + dot(Jc2, A2d))
     return Dd
 
 
 @kernel
 def constraint_drift(q, qd, lengths, geom):
     """Ddot(q, qd) qd (4,): the velocity-product term of Phi-ddot = D qdd + Ddot qd, (13)-(14)."""
-    return constraint_jacobian_dot(q, qd, lengths, geom) @ qd
+    return dot(constraint_jacobian_dot(q, qd, lengths, geom), qd)
 
 
 @kernel
@@ -237,10 +251,10 @@ def chain_dynamics(q, qd, beta, lengths, geom):
         Mi, Ci, Gi = arm_dynamics_kernel(qi, qdi, beta[2 + 6 * k : 8 + 6 * k], lengths[k], g)
         Ai = grasp_jacobian(i, qi, lengths[k])
         Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        AtM0 = Ai.T @ M0
-        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * (AtM0 @ Ai)
-        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * (AtM0 @ Aid)
-        G[3 * k : 3 * k + 3] = Gi + w * (Ai.T @ G0)
+        AtM0 = dot(Ai.T, M0)
+        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * dot(AtM0, Ai)
+        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * dot(AtM0, Aid)
+        G[3 * k : 3 * k + 3] = Gi + w * dot(Ai.T, G0)
     return M, C, G
 
 
@@ -252,8 +266,8 @@ def disturbance_torque(q, f1, f2, f0, lengths, geom):
     A1 = grasp_jacobian(1, q[0:3], lengths[0])
     A2 = grasp_jacobian(2, q[3:6], lengths[1])
     out = np.zeros(6)
-    out[0:3] = f1 + alpha * (A1.T @ f0)
-    out[3:6] = f2 + (1.0 - alpha) * (A2.T @ f0)
+    out[0:3] = f1 + alpha * dot(A1.T, f0)
+    out[3:6] = f2 + (1.0 - alpha) * dot(A2.T, f0)
     return out
 
 
@@ -276,8 +290,8 @@ def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
         vi = qd_eq[3 * k : 3 * k + 3]
         Ai = grasp_jacobian(i, qi, lengths[k])
         Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        pdd_eq = Ai @ ai + Aid @ vi
-        Y[3 * k : 3 * k + 3, 0:2] = w * (Ai.T @ object_regressor(pdd_eq, g))
+        pdd_eq = dot(Ai, ai) + dot(Aid, vi)
+        Y[3 * k : 3 * k + 3, 0:2] = w * dot(Ai.T, object_regressor(pdd_eq, g))
         Y[3 * k : 3 * k + 3, 2 + 6 * k : 8 + 6 * k] = arm_regressor(qi, qdi, ai, vi, lengths[k], g)
     return Y
 

@@ -31,6 +31,7 @@ import numpy as np
 
 from . import _validate
 from ._jit import kernel
+from ._linalg import dot, solve
 from .arm import inverse_kinematics_kernel
 from .closed_chain import (
     chain_dynamics,
@@ -77,9 +78,9 @@ def constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom):
     K[0:6, 6:10] = D.T
     K[6:10, 0:6] = D
     rhs = np.zeros(10)
-    rhs[0:6] = tau - C @ qd - G - fdist
+    rhs[0:6] = tau - dot(C, qd) - G - fdist
     rhs[6:10] = -constraint_drift(q, qd, lengths, geom)
-    sol = np.linalg.solve(K, rhs)
+    sol = solve(K, rhs)
     return sol[0:6].copy(), sol[6:10].copy()
 
 
@@ -160,7 +161,7 @@ def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
     rd = np.zeros(6)
     rd[4] = rpd[0]
     rd[5] = rpd[1]
-    qd[:] = transformation_jacobian_inverse(q, lengths, geom) @ rd
+    qd[:] = dot(transformation_jacobian_inverse(q, lengths, geom), rd)
     return q, qd, 0
 
 
@@ -241,7 +242,9 @@ def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_sign
         return zdot, q, qd, qdd, f, status
     fdist = disturbance_torque(q, f1, f2, f0, lengths, geom)
     qdd, f = constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom)
-    rpdd = motion_jacobian(q, lengths, geom) @ qdd + motion_jacobian_dot(q, qd, lengths, geom) @ qd
+    rpdd = dot(motion_jacobian(q, lengths, geom), qdd) + dot(
+        motion_jacobian_dot(q, qd, lengths, geom), qd
+    )
     zdot[0] = z[2]
     zdot[1] = z[3]
     zdot[2] = rpdd[0]

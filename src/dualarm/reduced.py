@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import kernel
-
+from ._linalg import dot, inv
 from .closed_chain import (
     chain_dynamics,
     chain_regressor,
@@ -132,11 +132,11 @@ def transformation_jacobian_inverse(q, lengths, geom):
     U[0, 0] = 1.0
     U[1, 1] = 1.0
     U[2, 2] = 1.0
-    A1inv = np.linalg.inv(grasp_jacobian(1, q1, lengths[0]))
-    A2inv = np.linalg.inv(grasp_jacobian(2, q2, lengths[1]))
+    A1inv = inv(grasp_jacobian(1, q1, lengths[0]))
+    A2inv = inv(grasp_jacobian(2, q2, lengths[1]))
     Jinv = np.zeros((6, 6))
-    Jinv[0:3] = A1inv @ (W + (1.0 - alpha) * U)
-    Jinv[3:6] = A2inv @ (W - alpha * U)
+    Jinv[0:3] = dot(A1inv, W + (1.0 - alpha) * U)
+    Jinv[3:6] = dot(A2inv, W - alpha * U)
     return Jinv
 
 
@@ -156,16 +156,16 @@ def reduced_dynamics(q, qd, beta, lengths, geom):
     Jinv = transformation_jacobian_inverse(q, lengths, geom)
     Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
     JinvT = Jinv.T
-    H = JinvT @ M @ Jinv
-    Cr = JinvT @ C @ Jinv - H @ Jqd @ Jinv
-    Gr = JinvT @ G
+    H = dot(dot(JinvT, M), Jinv)
+    Cr = dot(dot(JinvT, C), Jinv) - dot(dot(H, Jqd), Jinv)
+    Gr = dot(JinvT, G)
     return H, Cr, Gr
 
 
 @kernel
 def reduced_disturbance(q, fdist, lengths, geom):
     """F~(r, t) = J_q^{-T} f~(q, t) (6,), Eq. (19)."""
-    return transformation_jacobian_inverse(q, lengths, geom).T @ fdist
+    return dot(transformation_jacobian_inverse(q, lengths, geom).T, fdist)
 
 
 @kernel
@@ -183,7 +183,7 @@ def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
     """
     Jinv = transformation_jacobian_inverse(q, lengths, geom)
     Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
-    qd_eq = Jinv @ rd_eq
-    qdd_eq = Jinv @ (rdd_eq - Jqd @ qd_eq)
-    Yr = Jinv.T @ chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom)
+    qd_eq = dot(Jinv, rd_eq)
+    qdd_eq = dot(Jinv, rdd_eq - dot(Jqd, qd_eq))
+    Yr = dot(Jinv.T, chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom))
     return Yr, qdd_eq, qd_eq

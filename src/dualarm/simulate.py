@@ -24,14 +24,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from dualarm import _validate
-from dualarm._jit import kernel
+from dualarm._jit import kernel, parallel_kernel, prange
 from dualarm.closed_chain import constraints
 from dualarm.plant import manifold_state_kernel, reduced_state_derivative
-from dualarm.reduced import transformation_jacobian
+from dualarm.reduced import transformation_jacobian, transformation_jacobian_inverse
 from dualarm.scenario import Scenario, desired_force, desired_motion
 from dualarm.vsc import SAT, SGN, control_torque
 
-__all__ = ["SimResult", "simulate", "scenario_arrays", "STOP_REASONS"]
+__all__ = ["SimResult", "simulate", "simulate_batch", "scenario_arrays", "STOP_REASONS"]
 
 #: status code -> cause, as reported in :attr:`SimResult.message`
 STOP_REASONS = {
@@ -40,7 +40,7 @@ STOP_REASONS = {
     2: "a force component exceeded force_limit (the force loop diverged)",
     3: "the object left the circle (|x| reached d3)",
     4: "an arm can no longer reach its grasp point (inverse kinematics failed)",
-    5: "J_q became singular (condition number above 1e8)",
+    5: "J_q became singular (1-norm condition number above 1e8)",
 }
 
 
@@ -116,6 +116,22 @@ def disturbance_forces(t: float, dist: np.ndarray):
     f2 = dist[0:3] * np.sin(w * t + dist[10:13])
     f0 = dist[3:6] * np.sin(w * t + dist[13:16])
     return f1, f2, f0
+
+
+@kernel
+def jq_condition(q: np.ndarray, lengths: np.ndarray, geom: np.ndarray) -> float:
+    """1-norm condition number ||J_q||_1 ||J_q^{-1}||_1 of (17), the loop's singularity test.
+
+    It uses the closed-form J_q^{-1} (:func:`dualarm.reduced.transformation_jacobian_inverse`)
+    instead of an SVD; it lies within a factor 6 of the 2-norm condition number of a 6 x 6
+    matrix, and is inf (or nan) where J_q is exactly singular.
+    """
+    Jq = transformation_jacobian(q, lengths, geom)
+    Jinv = transformation_jacobian_inverse(q, lengths, geom)
+    n1 = np.max(np.sum(np.abs(Jq), axis=0))
+    n2 = np.max(np.sum(np.abs(Jinv), axis=0))
+    c = n1 * n2
+    return c if np.isfinite(c) else np.inf
 
 
 @kernel
@@ -213,8 +229,9 @@ def _closed_loop(
 ):
     """Run the sampled-data loop for n samples; write row k of ``out`` at t_k.
 
-    Row layout of ``out`` (width 48): t, q (6), qd (6), p (3), p_des (3), f (4), f_des (4), s (6),
-    tau (6), int_ef (4), ||Phi|| (1), [4 spare]. Returns (number of rows written, status).
+    Row layout of ``out`` (width :data:`ROW_WIDTH` = 44): t, q (6), qd (6), p (3), p_des (3),
+    f (4), f_des (4), s (6), tau (6), int_ef (4), ||Phi|| (1). Returns (number of rows written,
+    status).
     """
     d3 = geom[2]
     z = z0.copy()
@@ -224,8 +241,7 @@ def _closed_loop(
         q, qd, st = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow)
         if st != 0:
             return k, 3 if st == 1 else 4
-        Jq = transformation_jacobian(q, lengths, geom)
-        if np.linalg.cond(Jq) > 1e8:
+        if jq_condition(q, lengths, geom) > 1e8:
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
         fd = desired_force(t, traj)
@@ -331,6 +347,77 @@ def initial_plant_state(scenario: Scenario) -> np.ndarray:
     return z0
 
 
+#: Width of a row of the kernels' output buffer (see :func:`_closed_loop`).
+ROW_WIDTH = 44
+
+#: Per-run kernel arguments, in the order of :func:`_closed_loop` after (z0, n, Ts).
+_RUN_FIELDS = (
+    "substeps",
+    "beta",
+    "beta_hat",
+    "delta_beta",
+    "df_arm",
+    "df_obj",
+    "lengths",
+    "geom",
+    "elbow",
+    "dist",
+    "traj",
+    "R",
+    "eps",
+    "Delta",
+    "Kf",
+    "Kp",
+    "mode",
+    "force_limit",
+)
+
+
+def _run_arguments(scenario: Scenario) -> dict:
+    a = scenario_arrays(scenario)
+    a["substeps"] = int(scenario.substeps)
+    a["force_limit"] = float(scenario.force_limit)
+    a["z0"] = initial_plant_state(scenario)
+    return a
+
+
+def _result(out: np.ndarray, rows: int, status: int, n: int, scenario: Scenario, copy: bool):
+    out = out[:rows]
+    Ts = scenario.Ts
+    if status == 0:
+        message = "completed"
+    else:
+        t_stop = rows * Ts if rows < n else (n - 1) * Ts
+        message = f"stopped at t = {t_stop:.4f} s: {STOP_REASONS[status]}"
+
+    def col(a, b):
+        block = out[:, a:b] if b - a > 1 else out[:, a]
+        return block.copy() if copy else block
+
+    return SimResult(
+        t=col(0, 1),
+        q=col(1, 7),
+        qd=col(7, 13),
+        p=col(13, 16),
+        p_des=col(16, 19),
+        f=col(19, 23),
+        f_des=col(23, 27),
+        s=col(27, 33),
+        tau=col(33, 39),
+        int_ef=col(39, 43),
+        constraint_residual=col(43, 44),
+        success=status == 0,
+        message=message,
+        status=int(status),
+        scenario=scenario,
+    )
+
+
+def _samples(t_final, Ts: float) -> tuple[float, int]:
+    t_final = _validate.real(t_final, "t_final", lo=0.0, lo_open=True)
+    return t_final, int(round(t_final / Ts)) + 1
+
+
 def simulate(scenario: Scenario, t_final: float) -> SimResult:
     """Simulate the sampled-data VSC loop of Section IV from t = 0 to ``t_final``.
 
@@ -349,56 +436,138 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
     """
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
-    t_final = _validate.real(t_final, "t_final", lo=0.0, lo_open=True)
-    Ts = scenario.Ts
-    n = int(round(t_final / Ts)) + 1
-    a = scenario_arrays(scenario)
-    z0 = initial_plant_state(scenario)
-    out = np.zeros((n, 48))
-    rows, status = _closed_loop(
-        z0,
-        n,
-        Ts,
-        scenario.substeps,
-        a["beta"],
-        a["beta_hat"],
-        a["delta_beta"],
-        a["df_arm"],
-        a["df_obj"],
-        a["lengths"],
-        a["geom"],
-        a["elbow"],
-        a["dist"],
-        a["traj"],
-        a["R"],
-        a["eps"],
-        a["Delta"],
-        a["Kf"],
-        a["Kp"],
-        a["mode"],
-        float(scenario.force_limit),
-        out,
+    t_final, n = _samples(t_final, scenario.Ts)
+    a = _run_arguments(scenario)
+    out = np.zeros((n, ROW_WIDTH))
+    rows, status = _closed_loop(a["z0"], n, scenario.Ts, *(a[name] for name in _RUN_FIELDS), out)
+    return _result(out, rows, status, n, scenario, copy=True)
+
+
+@parallel_kernel
+def _closed_loop_batch(
+    z0,
+    n,
+    Ts,
+    substeps,
+    beta,
+    beta_hat,
+    delta_beta,
+    df_arm,
+    df_obj,
+    lengths,
+    geom,
+    elbow,
+    dist,
+    traj,
+    R,
+    eps,
+    Delta,
+    Kf,
+    Kp,
+    mode,
+    force_limit,
+    out,
+    rows,
+    status,
+):
+    """:func:`_closed_loop` for every run b of a batch (leading axis), in parallel (prange).
+
+    Each run is exactly the single-run kernel on its own slices, so a batch reproduces the single
+    runs bit for bit; the runs are spread over the cores by numba's threading layer.
+    """
+    for b in prange(z0.shape[0]):
+        r, st = _closed_loop(
+            z0[b],
+            n,
+            Ts,
+            substeps[b],
+            beta[b],
+            beta_hat[b],
+            delta_beta[b],
+            df_arm[b],
+            df_obj[b],
+            lengths[b],
+            geom[b],
+            elbow[b],
+            dist[b],
+            traj[b],
+            R[b],
+            eps[b],
+            Delta[b],
+            Kf[b],
+            Kp[b],
+            mode[b],
+            force_limit[b],
+            out[b],
+        )
+        rows[b] = r
+        status[b] = st
+
+
+def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
+    """Simulate many scenarios together: one compiled call, the runs spread over the cores.
+
+    Every run is the same computation as :func:`simulate` (the same compiled kernel on its own
+    inputs), so each result equals the corresponding single run; the scenarios may differ in
+    anything (plant, estimates, disturbances, gains, trajectory, substeps, initial error) except
+    the control period, so that all runs share the sampling instants.
+
+    Parameters
+    ----------
+    scenarios : sequence of Scenario
+        At least one; all with the same ``Ts``.
+    t_final : float
+        Final time, s, > 0, common to all runs.
+
+    Returns
+    -------
+    list of SimResult
+        In the order of ``scenarios``. Their arrays are views into one buffer of shape
+        (len(scenarios), N, 44) (no copies: a batch of 64 paper runs of 8 s holds 180 MB).
+
+    Raises
+    ------
+    TypeError
+        If ``scenarios`` is not a sequence of Scenario objects.
+    ValueError
+        If ``scenarios`` is empty or the scenarios do not share ``Ts``, or ``t_final`` <= 0.
+    """
+    if isinstance(scenarios, Scenario):
+        raise TypeError("scenarios must be a sequence of Scenario objects; use simulate() for one")
+    try:
+        scenarios = list(scenarios)
+    except TypeError:
+        raise TypeError(
+            f"scenarios must be a sequence of Scenario objects, got {type(scenarios).__name__}"
+        ) from None
+    if not scenarios:
+        raise ValueError("scenarios must hold at least one Scenario, got an empty sequence")
+    for i, sc in enumerate(scenarios):
+        if not isinstance(sc, Scenario):
+            raise TypeError(f"scenarios[{i}] must be a dualarm Scenario, got {type(sc).__name__}")
+    Ts = scenarios[0].Ts
+    for i, sc in enumerate(scenarios):
+        if sc.Ts != Ts:
+            raise ValueError(
+                f"scenarios must share Ts (the sampling instants): scenarios[{i}].Ts = {sc.Ts} "
+                f"differs from scenarios[0].Ts = {Ts}"
+            )
+    t_final, n = _samples(t_final, Ts)
+    args = [_run_arguments(sc) for sc in scenarios]
+    stacked = {
+        name: np.ascontiguousarray(np.stack([np.asarray(a[name]) for a in args]))
+        for name in ("z0", *_RUN_FIELDS)
+    }
+    stacked["substeps"] = stacked["substeps"].astype(np.int64)
+    stacked["mode"] = stacked["mode"].astype(np.int64)
+    nb = len(scenarios)
+    out = np.zeros((nb, n, ROW_WIDTH))
+    rows = np.zeros(nb, dtype=np.int64)
+    status = np.zeros(nb, dtype=np.int64)
+    _closed_loop_batch(
+        stacked["z0"], n, Ts, *(stacked[name] for name in _RUN_FIELDS), out, rows, status
     )
-    out = out[:rows]
-    if status == 0:
-        message = "completed"
-    else:
-        t_stop = rows * Ts if rows < n else (n - 1) * Ts
-        message = f"stopped at t = {t_stop:.4f} s: {STOP_REASONS[status]}"
-    return SimResult(
-        t=out[:, 0].copy(),
-        q=out[:, 1:7].copy(),
-        qd=out[:, 7:13].copy(),
-        p=out[:, 13:16].copy(),
-        p_des=out[:, 16:19].copy(),
-        f=out[:, 19:23].copy(),
-        f_des=out[:, 23:27].copy(),
-        s=out[:, 27:33].copy(),
-        tau=out[:, 33:39].copy(),
-        int_ef=out[:, 39:43].copy(),
-        constraint_residual=out[:, 43].copy(),
-        success=status == 0,
-        message=message,
-        status=int(status),
-        scenario=scenario,
-    )
+    return [
+        _result(out[b], int(rows[b]), int(status[b]), n, sc, copy=False)
+        for b, sc in enumerate(scenarios)
+    ]

@@ -10,8 +10,13 @@ from __future__ import annotations
 import numpy as np
 
 from dualarm._jit import kernel
+from dualarm._linalg import dot
 from dualarm.closed_chain import grasp_jacobian
-from dualarm.reduced import reduced_regressor, transformation_jacobian
+from dualarm.reduced import (
+    reduced_regressor,
+    transformation_jacobian,
+    transformation_jacobian_inverse,
+)
 
 __all__ = [
     "SAT",
@@ -128,8 +133,8 @@ def disturbance_bound(
     A1 = grasp_jacobian(1, q[:3], lengths[0])
     A2 = grasp_jacobian(2, q[3:], lengths[1])
     out = np.empty(6)
-    out[:3] = df_arm + alpha * (np.abs(A1.T) @ df_obj)
-    out[3:] = df_arm + (1.0 - alpha) * (np.abs(A2.T) @ df_obj)
+    out[:3] = df_arm + alpha * dot(np.abs(A1.T), df_obj)
+    out[3:] = df_arm + (1.0 - alpha) * dot(np.abs(A2.T), df_obj)
     return out
 
 
@@ -138,7 +143,7 @@ def uncertainty_bound(
     Y_r: np.ndarray, Jq_inv: np.ndarray, delta_beta: np.ndarray, dfbar: np.ndarray
 ) -> np.ndarray:
     """delta T = |Y(r, r', r_eq'', r_eq')| delta beta + |J_q^{-T}| delta f-bar, Eq. (25)."""
-    return np.abs(Y_r) @ delta_beta + np.abs(Jq_inv.T) @ dfbar
+    return dot(np.abs(Y_r), delta_beta) + dot(np.abs(Jq_inv.T), dfbar)
 
 
 @kernel
@@ -189,11 +194,11 @@ def control_torque(
     rd_eq, rdd_eq = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp)
     Y_r, qdd_eq, qd_eq = reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom)
     Jq = transformation_jacobian(q, lengths, geom)
-    Jq_inv = np.linalg.inv(Jq)
+    Jq_inv = transformation_jacobian_inverse(q, lengths, geom)  # closed form (17)
     dfbar = disturbance_bound(q, lengths, geom[3], df_arm, df_obj)
     dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
     sw = switching_term(s, Delta, mode)
-    T = Y_r @ beta_hat - R @ s - dT * sw - eps * sw
+    T = dot(Y_r, beta_hat) - dot(R, s) - dT * sw - eps * sw
     T[:4] += f_meas  # + B f, B = [I_4, 0]^T
-    tau = Jq.T @ T
+    tau = dot(Jq.T, T)
     return tau, s
