@@ -4,100 +4,30 @@
 * the static grid switches between its precomputed runs in the browser (no kernel);
 * no request (http or websocket) leaves 127.0.0.1.
 
-The page comes from ``DUALARM_BOOK_HTML`` (a built ``_build/html``), else from the repository's
-``_build/html`` when it is newer than the chapter and the modules it shows, else the chapter is
-built alone with ``jupyter-book -W`` into a temporary folder. Chromium is Debian's
-``/usr/bin/chromium`` driven by pip playwright (never ``playwright install``).
+The page comes from the session's book build (``built_html`` and ``book_url`` in
+tests/conftest.py, which also provides Debian's Chromium through playwright).
 """
 
 from __future__ import annotations
 
-import functools
-import http.server
-import os
-import shutil
-import subprocess
-import threading
 import time
 from pathlib import Path
 from urllib.parse import urlparse
 
 import pytest
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.book, pytest.mark.browser]
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTER = ROOT / "book" / "07_simulation.md"
 PAGE = "book/07_simulation.html"
-SOURCES = [CHAPTER, ROOT / "src/dualarm/scene3d.py", ROOT / "src/dualarm/widgets.py"]
-CHROMIUM = os.environ.get("DUALARM_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
-
-
-def _fresh(html_root: Path) -> bool:
-    page = html_root / PAGE
-    if not page.exists():
-        return False
-    return page.stat().st_mtime >= max(p.stat().st_mtime for p in SOURCES)
 
 
 @pytest.fixture(scope="module")
-def html_root(tmp_path_factory) -> Path:
-    env = os.environ.get("DUALARM_BOOK_HTML")
-    if env:
-        root = Path(env)
-        assert (root / PAGE).exists(), f"DUALARM_BOOK_HTML={env} has no {PAGE}"
-        return root
-    if _fresh(ROOT / "_build" / "html"):
-        return ROOT / "_build" / "html"
-    if shutil.which("jupyter-book") is None:
-        pytest.fail("jupyter-book is not installed and no built page is available")
-    out = tmp_path_factory.mktemp("book07")
-    toc = out / "_toc.yml"
-    toc.write_text("format: jb-book\nroot: book/07_simulation\n", encoding="utf-8")
-    cmd = ["jupyter-book", "build", str(ROOT), "--toc", str(toc), "--path-output", str(out)]
-    proc = subprocess.run(
-        [*cmd, "-W", "-n", "--keep-going"], capture_output=True, text=True, timeout=900
-    )
-    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
-    return out / "_build" / "html"
-
-
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args) -> None:
-        pass
-
-
-@pytest.fixture(scope="module")
-def base_url(html_root):
-    handler = functools.partial(_QuietHandler, directory=str(html_root))
-    srv = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=srv.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{srv.server_address[1]}"
-    srv.shutdown()
-    srv.server_close()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    if not Path(CHROMIUM).exists():
-        pytest.fail(f"no chromium at {CHROMIUM}")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        yield b
-        b.close()
+def base_url(built_html, book_url) -> str:
+    """The session's book build (tests/conftest.py), served on 127.0.0.1."""
+    assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
+    return book_url.rstrip("/")
 
 
 @pytest.fixture
