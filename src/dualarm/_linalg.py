@@ -5,9 +5,10 @@ In plain Python (``DUALARM_NO_JIT=1``, or a kernel's ``.py_func``) these are exa
 replaced (``numba.extending.overload``) by plain loops: the model's matrices are 2 x 6 to
 10 x 10, and numba's ``@`` and ``np.linalg`` go through BLAS/LAPACK calls whose fixed cost
 (layout checks, copies, workspace allocation; ~0.15 us per 3 x 3 product, ~1 us per 10 x 10 solve)
-was most of the run time of the closed loop. The loops compute the same products, and
-:func:`solve`/:func:`inv` the same LU factorisation with partial pivoting as LAPACK's
-``getrf``/``getrs``, so the results agree with numpy to round-off (tests/test_batch.py compares a
+was most of the run time of the closed loop. The loops compute the same products,
+:func:`solve` the same LU factorisation with partial pivoting as LAPACK's ``getrf``/``getrs``,
+:func:`inv` Gauss-Jordan elimination with partial pivoting (a 3 x 3 by its adjugate), so the
+results agree with numpy to round-off (tests/test_batch.py compares a
 compiled simulation with a plain-Python one).
 """
 
@@ -167,6 +168,25 @@ if _overload is not None:
             n = a.shape[0]
             if a.shape[1] != n:
                 raise ValueError("inv: a must be square")
+            if n == 3:  # the arm Jacobians: adjugate / determinant
+                c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
+                c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
+                c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
+                det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
+                if det == 0.0:
+                    raise np.linalg.LinAlgError("Matrix is singular to machine precision.")
+                r = 1.0 / det
+                out = np.empty((3, 3))
+                out[0, 0] = c00 * r
+                out[1, 0] = c01 * r
+                out[2, 0] = c02 * r
+                out[0, 1] = (a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]) * r
+                out[1, 1] = (a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]) * r
+                out[2, 1] = (a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]) * r
+                out[0, 2] = (a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]) * r
+                out[1, 2] = (a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]) * r
+                out[2, 2] = (a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]) * r
+                return out
             w = np.empty((n, n))
             out = np.zeros((n, n))
             for i in range(n):

@@ -47,6 +47,10 @@ __all__ = [
     "manifold_state",
     "manifold_state_kernel",
     "reduced_state_derivative",
+    "kkt_system",
+    "kkt_solve",
+    "plant_state",
+    "state_rates",
     "STATUS_MESSAGES",
 ]
 
@@ -57,6 +61,36 @@ STATUS_MESSAGES = (
     "the object pose is out of reach of robot 1",
     "the object pose is out of reach of robot 2",
 )
+
+
+@kernel
+def kkt_system(q, qd, fdist, beta, lengths, geom):
+    """The KKT matrix of (12)-(14) and the torque-free part of its right-hand side (kernel).
+
+    K = [M D^T; D 0] (10, 10) and b = [-C qd - G - f~; -Ddot qd] (10,): the accelerations and
+    forces under a torque tau solve K [qdd; f] = b + [tau; 0] (:func:`kkt_solve`). Split off so
+    that the closed loop, which needs the plant at one state under two torques (the force
+    measured at t_k under the previous torque, the rates under the new one), builds K once.
+    """
+    M, C, G = chain_dynamics(q, qd, beta, lengths, geom)
+    D = constraint_jacobian(q, lengths, geom)
+    K = np.zeros((10, 10))
+    K[0:6, 0:6] = M
+    K[0:6, 6:10] = D.T
+    K[6:10, 0:6] = D
+    b = np.zeros(10)
+    b[0:6] = -dot(C, qd) - G - fdist
+    b[6:10] = -constraint_drift(q, qd, lengths, geom)
+    return K, b
+
+
+@kernel
+def kkt_solve(K, b, tau):
+    """[qdd; f] = K^{-1} (b + [tau; 0]) for the K, b of :func:`kkt_system` (kernel)."""
+    rhs = b.copy()
+    rhs[0:6] += tau
+    sol = solve(K, rhs)
+    return sol[0:6], sol[6:10]
 
 
 @kernel
@@ -71,17 +105,8 @@ def constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom):
     f : ndarray (4,)
         [f_int,x, f_int,y, m_int,z, f_n] (10), (9).
     """
-    M, C, G = chain_dynamics(q, qd, beta, lengths, geom)
-    D = constraint_jacobian(q, lengths, geom)
-    K = np.zeros((10, 10))
-    K[0:6, 0:6] = M
-    K[0:6, 6:10] = D.T
-    K[6:10, 0:6] = D
-    rhs = np.zeros(10)
-    rhs[0:6] = tau - dot(C, qd) - G - fdist
-    rhs[6:10] = -constraint_drift(q, qd, lengths, geom)
-    sol = solve(K, rhs)
-    return sol[0:6].copy(), sol[6:10].copy()
+    K, b = kkt_system(q, qd, fdist, beta, lengths, geom)
+    return kkt_solve(K, b, tau)
 
 
 def constrained_accelerations(q, qd, tau, fdist, beta, lengths, geom):
@@ -203,10 +228,52 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
 
 
 @kernel
+def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
+    """Everything :func:`reduced_state_derivative` needs at z that does not depend on the torque.
+
+    Returns
+    -------
+    q, qd : ndarray (6,)
+        The joint state on the manifold (:func:`manifold_state_kernel`).
+    K, b : ndarray (10, 10), (10,)
+        The KKT system of (12)-(14) at (q, qd) with the disturbance f~(q, t)
+        (:func:`kkt_system`).
+    Jp : ndarray (2, 6)
+        J_p of (17).
+    Jpd_qd : ndarray (2,)
+        Jdot_p qd.
+    status : int
+        As :func:`manifold_state_kernel` (0 = ok; the other outputs are zeros otherwise).
+    """
+    q, qd, status = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow_signs)
+    if status != 0:
+        return q, qd, np.zeros((10, 10)), np.zeros(10), np.zeros((2, 6)), np.zeros(2), status
+    fdist = disturbance_torque(q, f1, f2, f0, lengths, geom)
+    K, b = kkt_system(q, qd, fdist, beta, lengths, geom)
+    Jp = motion_jacobian(q, lengths, geom)
+    Jpd_qd = dot(motion_jacobian_dot(q, qd, lengths, geom), qd)
+    return q, qd, K, b, Jp, Jpd_qd, 0
+
+
+@kernel
+def state_rates(z, qdd, Jp, Jpd_qd):
+    """zdot = [xdot, thetadot, J_p qdd + Jdot_p qd] (4,), the time derivative of r_p and r_p'."""
+    rpdd = dot(Jp, qdd) + Jpd_qd
+    zdot = np.empty(4)
+    zdot[0] = z[2]
+    zdot[1] = z[3]
+    zdot[2] = rpdd[0]
+    zdot[3] = rpdd[1]
+    return zdot
+
+
+@kernel
 def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_signs):
     """Time derivative of the plant state z = [x, theta, xdot, thetadot] (kernel).
 
     See the module docstring for why the plant is integrated in these k = 2 coordinates.
+    It is :func:`plant_state` (the manifold state and the KKT system), :func:`kkt_solve` for the
+    torque, and :func:`state_rates`.
 
     Parameters
     ----------
@@ -234,19 +301,8 @@ def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_sign
         0 if z is a valid manifold state, else an index into :data:`STATUS_MESSAGES`
         (then zdot, qdd and f are zeros).
     """
-    zdot = np.zeros(4)
-    qdd = np.zeros(6)
-    f = np.zeros(4)
-    q, qd, status = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow_signs)
+    q, qd, K, b, Jp, Jpd_qd, status = plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs)
     if status != 0:
-        return zdot, q, qd, qdd, f, status
-    fdist = disturbance_torque(q, f1, f2, f0, lengths, geom)
-    qdd, f = constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom)
-    rpdd = dot(motion_jacobian(q, lengths, geom), qdd) + dot(
-        motion_jacobian_dot(q, qd, lengths, geom), qd
-    )
-    zdot[0] = z[2]
-    zdot[1] = z[3]
-    zdot[2] = rpdd[0]
-    zdot[3] = rpdd[1]
-    return zdot, q, qd, qdd, f, 0
+        return np.zeros(4), q, qd, np.zeros(6), np.zeros(4), status
+    qdd, f = kkt_solve(K, b, tau)
+    return state_rates(z, qdd, Jp, Jpd_qd), q, qd, qdd, f, 0

@@ -37,6 +37,7 @@ __all__ = [
     "reduced_dynamics",
     "reduced_disturbance",
     "reduced_regressor",
+    "reduced_regressor_with_jacobians",
 ]
 
 
@@ -183,6 +184,12 @@ def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
     """
     Jinv = transformation_jacobian_inverse(q, lengths, geom)
     Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
+    return reduced_regressor_with_jacobians(Jinv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom)
+
+
+@kernel
+def reduced_regressor_with_jacobians(Jinv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom):
+    """:func:`reduced_regressor` given J_q^{-1} and Jdot_q at (q, qd) (the controller has them)."""
     qd_eq = dot(Jinv, rd_eq)
     qdd_eq = dot(Jinv, rdd_eq - dot(Jqd, qd_eq))
     Yr = dot(Jinv.T, chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom))

@@ -26,10 +26,10 @@ import numpy as np
 from dualarm import _validate
 from dualarm._jit import kernel, parallel_kernel, prange
 from dualarm.closed_chain import constraints
-from dualarm.plant import manifold_state_kernel, reduced_state_derivative
+from dualarm.plant import kkt_solve, plant_state, state_rates
 from dualarm.reduced import transformation_jacobian, transformation_jacobian_inverse
 from dualarm.scenario import Scenario, desired_force, desired_motion
-from dualarm.vsc import SAT, SGN, control_torque
+from dualarm.vsc import SAT, SGN, control_torque_with_jacobians
 
 __all__ = ["SimResult", "simulate", "simulate_batch", "scenario_arrays", "STOP_REASONS"]
 
@@ -119,19 +119,44 @@ def disturbance_forces(t: float, dist: np.ndarray):
 
 
 @kernel
-def jq_condition(q: np.ndarray, lengths: np.ndarray, geom: np.ndarray) -> float:
+def jq_condition(Jq: np.ndarray, Jinv: np.ndarray) -> float:
     """1-norm condition number ||J_q||_1 ||J_q^{-1}||_1 of (17), the loop's singularity test.
 
-    It uses the closed-form J_q^{-1} (:func:`dualarm.reduced.transformation_jacobian_inverse`)
-    instead of an SVD; it lies within a factor 6 of the 2-norm condition number of a 6 x 6
-    matrix, and is inf (or nan) where J_q is exactly singular.
+    It takes the closed-form J_q^{-1} (:func:`dualarm.reduced.transformation_jacobian_inverse`),
+    which the controller needs anyway, instead of an SVD; it lies within a factor 6 of the
+    2-norm condition number of a 6 x 6 matrix, and is inf where J_q is exactly singular.
     """
-    Jq = transformation_jacobian(q, lengths, geom)
-    Jinv = transformation_jacobian_inverse(q, lengths, geom)
     n1 = np.max(np.sum(np.abs(Jq), axis=0))
     n2 = np.max(np.sum(np.abs(Jinv), axis=0))
     c = n1 * n2
     return c if np.isfinite(c) else np.inf
+
+
+@kernel
+def sample_state(
+    t: float,
+    z: np.ndarray,
+    beta: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    elbow: np.ndarray,
+    dist: np.ndarray,
+):
+    """The plant at (t, z) up to the torque: :func:`dualarm.plant.plant_state` with the
+    disturbances of Section IV at time t. Returns (q, qd, K, b, Jp, Jpd_qd, status)."""
+    f1, f2, f0 = disturbance_forces(t, dist)
+    return plant_state(z[0:4], f1, f2, f0, beta, lengths, geom, elbow)
+
+
+@kernel
+def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
+    """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
+    _, _, K, b, Jp, Jpd_qd, _ = state
+    qdd, f = kkt_solve(K, b, tau)
+    dz = np.empty(8)
+    dz[0:4] = state_rates(z, qdd, Jp, Jpd_qd)
+    dz[4:8] = f - desired_force(t, traj)
+    return dz, f
 
 
 @kernel
@@ -148,8 +173,9 @@ def plant_rates(
 ):
     """Time derivative of the plant state z = [x, theta, x', theta', int e_f (4)].
 
-    The first four rates come from :func:`dualarm.plant.reduced_state_derivative` (the
-    constrained dynamics (12) solved on the manifold); the last four are e_f = f - f_d (38).
+    The first four rates come from the constrained dynamics (12) solved on the manifold
+    (:func:`dualarm.plant.reduced_state_derivative`, here as its two halves
+    :func:`sample_state` and :func:`sample_rates`); the last four are e_f = f - f_d (38).
 
     Returns
     -------
@@ -159,20 +185,19 @@ def plant_rates(
     status : int
         0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
     """
-    f1, f2, f0 = disturbance_forces(t, dist)
-    zdot, _, _, _, f, status = reduced_state_derivative(
-        z[0:4], tau, f1, f2, f0, beta, lengths, geom, elbow
-    )
-    dz = np.zeros(8)
-    dz[0:4] = zdot
-    dz[4:8] = f - desired_force(t, traj)
-    return dz, f, status
+    state = sample_state(t, z, beta, lengths, geom, elbow, dist)
+    status = state[6]
+    if status != 0:
+        return np.zeros(8), np.zeros(4), status
+    dz, f = sample_rates(t, z, tau, state, traj)
+    return dz, f, 0
 
 
 @kernel
 def _rk4_interval(
     t: float,
     z: np.ndarray,
+    k1: np.ndarray,
     tau: np.ndarray,
     Ts: float,
     substeps: int,
@@ -183,11 +208,16 @@ def _rk4_interval(
     dist: np.ndarray,
     traj: np.ndarray,
 ):
-    """Classical RK4 over one hold interval [t, t + Ts] with the torque held (zero-order hold)."""
+    """Classical RK4 over one hold interval [t, t + Ts] with the torque held (zero-order hold).
+
+    ``k1`` is the rate at (t, z), which the loop already has (:func:`sample_rates`).
+    """
     h = Ts / substeps
     for j in range(substeps):
         tj = t + j * h
-        k1, _, st1 = plant_rates(tj, z, tau, beta, lengths, geom, elbow, dist, traj)
+        st1 = 0
+        if j > 0:
+            k1, _, st1 = plant_rates(tj, z, tau, beta, lengths, geom, elbow, dist, traj)
         k2, _, st2 = plant_rates(
             tj + 0.5 * h, z + 0.5 * h * k1, tau, beta, lengths, geom, elbow, dist, traj
         )
@@ -232,20 +262,29 @@ def _closed_loop(
     Row layout of ``out`` (width :data:`ROW_WIDTH` = 44): t, q (6), qd (6), p (3), p_des (3),
     f (4), f_des (4), s (6), tau (6), int_ef (4), ||Phi|| (1). Returns (number of rows written,
     status).
+
+    At each t_k the plant is set up once (:func:`sample_state`: manifold state, KKT system) and
+    used three times: for the controller's (q, q'), for the force measured at t_k (under the
+    previous torque) and for the first RK4 stage (under the new torque).
     """
     d3 = geom[2]
     z = z0.copy()
     f_meas = desired_force(0.0, traj)
+    state = sample_state(0.0, z, beta, lengths, geom, elbow, dist)
     for k in range(n):
         t = k * Ts
-        q, qd, st = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow)
+        q, qd, _, _, _, _, st = state
         if st != 0:
             return k, 3 if st == 1 else 4
-        if jq_condition(q, lengths, geom) > 1e8:
+        Jq = transformation_jacobian(q, lengths, geom)
+        Jq_inv = transformation_jacobian_inverse(q, lengths, geom)
+        if jq_condition(Jq, Jq_inv) > 1e8:
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
         fd = desired_force(t, traj)
-        tau, s = control_torque(
+        tau, s = control_torque_with_jacobians(
+            Jq,
+            Jq_inv,
             q,
             qd,
             z[0:2],
@@ -289,16 +328,19 @@ def _closed_loop(
             return k + 1, 1
         if k == n - 1:
             break
-        z, st = _rk4_interval(t, z, tau, Ts, substeps, beta, lengths, geom, elbow, dist, traj)
+        k1, _ = sample_rates(t, z, tau, state, traj)
+        z, st = _rk4_interval(t, z, k1, tau, Ts, substeps, beta, lengths, geom, elbow, dist, traj)
         if st != 0:
             return k + 1, 3 if st == 1 else 4
         if not np.all(np.isfinite(z)):
             return k + 1, 1
         if abs(z[0]) >= d3:
             return k + 1, 3
-        _, f_meas, st = plant_rates(t + Ts, z, tau, beta, lengths, geom, elbow, dist, traj)
+        state = sample_state(t + Ts, z, beta, lengths, geom, elbow, dist)
+        st = state[6]
         if st != 0:
             return k + 1, 3 if st == 1 else 4
+        _, f_meas = sample_rates(t + Ts, z, tau, state, traj)
         if not np.all(np.isfinite(f_meas)):
             return k + 1, 1
         if np.max(np.abs(f_meas)) > force_limit:

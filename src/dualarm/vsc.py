@@ -13,8 +13,9 @@ from dualarm._jit import kernel
 from dualarm._linalg import dot
 from dualarm.closed_chain import grasp_jacobian
 from dualarm.reduced import (
-    reduced_regressor,
+    reduced_regressor_with_jacobians,
     transformation_jacobian,
+    transformation_jacobian_dot,
     transformation_jacobian_inverse,
 )
 
@@ -27,6 +28,7 @@ __all__ = [
     "disturbance_bound",
     "uncertainty_bound",
     "control_torque",
+    "control_torque_with_jacobians",
 ]
 
 SAT = 0  #: boundary-layer switching sat(s_i / Delta_i)
@@ -179,6 +181,8 @@ def control_torque(
     with T_d = delta T .* sgn(s) (25); with ``mode == SAT`` every sgn(s_i) is sat(s_i / Delta_i).
     ``f_meas`` is the force measured at the sampling instant; it enters both "+ B f" and
     e_f = f - f_d in r_eq'' (this is the sampled force loop, see :mod:`dualarm.forceloop`).
+    The law itself is written out in :func:`control_torque_with_jacobians`; this entry point
+    first computes J_q (17) and its closed-form inverse.
 
     Returns
     -------
@@ -187,14 +191,74 @@ def control_torque(
     s : ndarray (6,)
         The switching function (22) at this instant.
     """
+    Jq = transformation_jacobian(q, lengths, geom)
+    Jq_inv = transformation_jacobian_inverse(q, lengths, geom)  # closed form (17)
+    return control_torque_with_jacobians(
+        Jq,
+        Jq_inv,
+        q,
+        qd,
+        rp,
+        rp_dot,
+        f_meas,
+        int_ef,
+        rpd,
+        rpd_dot,
+        rpd_ddot,
+        fd,
+        beta_hat,
+        delta_beta,
+        df_arm,
+        df_obj,
+        lengths,
+        geom,
+        R,
+        eps,
+        Delta,
+        Kf,
+        Kp,
+        mode,
+    )
+
+
+@kernel
+def control_torque_with_jacobians(
+    Jq: np.ndarray,
+    Jq_inv: np.ndarray,
+    q: np.ndarray,
+    qd: np.ndarray,
+    rp: np.ndarray,
+    rp_dot: np.ndarray,
+    f_meas: np.ndarray,
+    int_ef: np.ndarray,
+    rpd: np.ndarray,
+    rpd_dot: np.ndarray,
+    rpd_ddot: np.ndarray,
+    fd: np.ndarray,
+    beta_hat: np.ndarray,
+    delta_beta: np.ndarray,
+    df_arm: np.ndarray,
+    df_obj: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    R: np.ndarray,
+    eps: float,
+    Delta: np.ndarray,
+    Kf: np.ndarray,
+    Kp: np.ndarray,
+    mode: int,
+):
+    """:func:`control_torque` given J_q and J_q^{-1} at q (the closed loop has them: it also
+    tests J_q for singularity with them)."""
     ef = f_meas - fd
     ep = rp - rpd
     ep_dot = rp_dot - rpd_dot
     s = switching_function(int_ef, ep, ep_dot, Kf, Kp)
     rd_eq, rdd_eq = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp)
-    Y_r, qdd_eq, qd_eq = reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom)
-    Jq = transformation_jacobian(q, lengths, geom)
-    Jq_inv = transformation_jacobian_inverse(q, lengths, geom)  # closed form (17)
+    Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
+    Y_r, qdd_eq, qd_eq = reduced_regressor_with_jacobians(
+        Jq_inv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom
+    )
     dfbar = disturbance_bound(q, lengths, geom[3], df_arm, df_obj)
     dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
     sw = switching_term(s, Delta, mode)
