@@ -314,7 +314,10 @@ def explorer_update(
         if e_max is not None
         else ""
     )
-    out.message = f"{head}; t_max (26) = {out.t_max:.3f} s; measured reaching time {reach}{tail}"
+    note = " (s(0) = 0: no reaching phase)" if out.t_max == 0.0 else ""
+    out.message = (
+        f"{head}; t_max (26) = {out.t_max:.3f} s{note}; measured reaching time {reach}{tail}"
+    )
     if draw and len(result.t) > 1:
         out.figure = dashboard(result, out.t_max, out.t_reach)
         out.png = _png(out.figure)
