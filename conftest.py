@@ -18,6 +18,13 @@ This file sits at the repository root so that its collection hook sees ``book/``
 
 from __future__ import annotations
 
+import os
+
+# Short variants under test: the chapters executed by this suite (and the -W book build it runs)
+# use the quick Monte Carlo of dualarm.montecarlo (12 runs of 1.5 s instead of 500 runs of 8 s);
+# the assertions are the same. The README's build command runs the full version.
+os.environ.setdefault("DUALARM_MC_QUICK", "1")
+
 import re
 from pathlib import Path
 

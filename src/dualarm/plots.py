@@ -24,6 +24,7 @@ __all__ = [
     "fig8_torques_robot2",
     "torques",
     "reaching_phase",
+    "precision_histogram",
 ]
 
 S_LABELS = (
@@ -216,3 +217,21 @@ def reaching_phase(result: SimResult, bound: ReachingBound, t_reach: float | Non
     ax.set_ylabel(r"$\|s\|$")
     ax.legend(loc="upper right", fontsize=9)
     return _finish(fig, result, "Reaching phase: $\\|s(t)\\|$ against the bound of Theorem 1")
+
+
+def precision_histogram(mc) -> Figure:
+    """Histogram of the precision ratio of a Monte Carlo (:func:`dualarm.montecarlo.monte_carlo`).
+
+    The ratio is max |e_p,i| / (Delta_i / K_p,i) after the transient: <= 1 keeps the guaranteed
+    precision of the boundary layer.
+    """
+    fig, (ax,) = _figure(1, height=3.2)
+    finite = mc.ratio[np.isfinite(mc.ratio)]
+    ax.hist(finite, bins=30, color=style.ROLE["actual"], alpha=0.85)
+    ax.axvline(1.0, color=style.ROLE["bound"], ls="--", label="guaranteed precision")
+    ax.set_xlabel(r"$\max_i |e_{p,i}| \,/\, (\Delta_i / K_{p,i})$ after the transient [-]")
+    ax.set_ylabel("runs")
+    ax.legend(loc="upper left")
+    fig.suptitle(f"Monte Carlo: {mc.n_runs} plants inside the uncertainty box, "
+                 f"{mc.fraction_within:.1%} within the precision", fontsize=11)
+    return fig
