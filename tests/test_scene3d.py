@@ -28,6 +28,7 @@ from dualarm.scene3d import (
     NODE_NAMES,
     Replay,
     Scene3D,
+    iframe,
     record,
     recording_html,
     start_server,
@@ -174,3 +175,39 @@ def test_recording_html_is_self_contained(result):
     assert "window.__VISER_EMBED_DATA__" in page
     urls = set(re.findall(r"https?://[a-zA-Z0-9.-]+", page))
     assert all("www.w3.org" in u for u in urls), sorted(urls)[:5]
+
+
+def test_iframe_points_at_the_local_server(server):
+    frame = iframe(server, height=300)
+    assert frame.src == f"http://127.0.0.1:{server.get_port()}/"
+    assert "<iframe" in frame._repr_html_()
+
+
+@pytest.mark.browser
+def test_live_viewer_play_button_in_the_browser(server, result, browser):
+    """The viser page from the live server: a canvas, and its "Play" checkbox starts the replay."""
+    rep = Replay(Scene3D(server, result.scenario.system), result, fps=30.0)
+    context = browser.new_context(viewport={"width": 1200, "height": 800})
+    outside: list[str] = []
+    context.on(
+        "request",
+        lambda r: (
+            None
+            if r.url.startswith(("http://127.0.0.1", "ws://127.0.0.1", "data:", "blob:"))
+            else outside.append(r.url)
+        ),
+    )
+    page = context.new_page()
+    try:
+        page.goto(f"http://127.0.0.1:{server.get_port()}/", wait_until="domcontentloaded")
+        page.locator("canvas").first.wait_for(state="visible", timeout=30_000)
+        page.get_by_label("Play").first.check(timeout=30_000)
+        deadline = time.monotonic() + 20.0
+        while rep.time.value < 0.2 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert rep.playing.value is True
+        assert rep.time.value >= 0.2
+        assert outside == []
+    finally:
+        context.close()
+        rep.close()

@@ -336,6 +336,7 @@ class Replay:
         self.speed = gui.add_dropdown("speed", options=("0.25", "0.5", "1", "2"), initial_value="1")
         self.info = gui.add_markdown(self._info(0))
         self.time.on_update(lambda _e: self.seek(self.time.value))
+        self._lock = threading.Lock()  # seek() runs from the GUI callbacks and the thread
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True, name="dualarm-replay")
         self.seek(float(t[0]))
@@ -352,8 +353,9 @@ class Replay:
     def seek(self, t: float) -> int:
         """Show the sample nearest to time ``t``; returns its index."""
         k = int(np.clip(np.searchsorted(self.result.t, t), 0, len(self.result.t) - 1))
-        self.scene.show_sample(self.result, k)
-        self.info.content = self._info(k)
+        with self._lock:
+            self.scene.show_sample(self.result, k)
+            self.info.content = self._info(k)
         return k
 
     def _run(self) -> None:
