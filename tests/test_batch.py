@@ -151,3 +151,48 @@ def test_compiled_kernels_match_plain_python():
                 assert np.max(np.abs(a - b)) < 1e-13, (key, name)
             else:
                 assert rel_diff(a, b) <= 1e-11, (key, name, rel_diff(a, b))
+
+
+def test_small_linear_algebra_matches_numpy():
+    """dualarm._linalg: the compiled loop forms of dot/solve/inv against numpy (round-off),
+    including transposed (non-contiguous) operands, as the kernels use them."""
+    from dualarm._jit import JIT_ENABLED
+    from dualarm._linalg import dot, inv, solve
+
+    if not JIT_ENABLED:
+        pytest.skip("the JIT is off: the helpers are numpy itself")
+    import numba
+
+    @numba.njit
+    def all_forms(a, b, v):
+        return (
+            dot(a, b),
+            dot(a.T, b),
+            dot(a, v),
+            dot(a.T, v),
+            dot(v, a),
+            dot(v, v),
+            solve(a, v),
+            inv(a),
+        )
+
+    rng = np.random.default_rng(7)
+    for n in (3, 4, 6, 10):
+        a = rng.normal(size=(n, n)) + n * np.eye(n)
+        b = rng.normal(size=(n, n))
+        v = rng.normal(size=n)
+        got = all_forms(a, b, v)
+        want = (
+            a @ b,
+            a.T @ b,
+            a @ v,
+            a.T @ v,
+            v @ a,
+            v @ v,
+            np.linalg.solve(a, v),
+            np.linalg.inv(a),
+        )
+        for g, w in zip(got, want, strict=True):
+            assert np.allclose(g, w, rtol=1e-13, atol=1e-13 * np.max(np.abs(w)))
+    with pytest.raises(np.linalg.LinAlgError):
+        all_forms(np.zeros((3, 3)), np.zeros((3, 3)), np.ones(3))
