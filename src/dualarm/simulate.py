@@ -15,6 +15,13 @@ How the loop is realised (the paper leaves it open, see DESIGN §3 and the ledge
 * A run stops early, with ``success`` False and a message naming the time and the cause, when the
   state becomes non-finite, a force exceeds ``scenario.force_limit``, the object leaves the
   circle (|x| >= d3), an arm cannot reach its grasp, or J_q becomes singular.
+
+Speed (issue 6): the whole loop is one compiled kernel (:func:`_closed_loop`, numba) calling the
+per-equation functions of the model; at each t_k the plant is set up once
+(:func:`sample_state`) and serves the controller, the measured force and the first RK4 stage.
+:func:`simulate_batch` runs many scenarios in one compiled call, spread over the cores
+(``prange``); each run is the same kernel on its own inputs, so it equals the single run.
+``benchmarks/`` times both.
 """
 
 from __future__ import annotations
