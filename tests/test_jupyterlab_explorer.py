@@ -2,10 +2,11 @@
 
 JupyterLab is started as the README says (``JUPYTER_CONFIG_PATH=.jupyter jupyter lab``) on
 127.0.0.1 with a token, the user's own settings kept out of the way. Headless Chromium opens
-book/07_simulation.md as a notebook, runs every cell, then moves the explorer's K_p slider with
-the keyboard (a release: the sliders have ``continuous_update=False``) and waits until the
-status line and the dashboard image change. The time from the key press to the new image is
-printed (``-s`` shows it) and bounded. No request leaves 127.0.0.1.
+book/07_simulation.md as a notebook, runs it down to the explorer's cell, then moves the
+explorer's K_p slider with the keyboard (a release: the sliders have
+``continuous_update=False``) and waits until the status line and the dashboard image change.
+The time from the key press to the new image is printed (``-s`` shows it) and bounded. No
+request leaves 127.0.0.1.
 """
 
 from __future__ import annotations
@@ -131,13 +132,18 @@ def test_slider_release_resimulates(lab, browser):
         listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
         panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
         panel.first.wait_for(state="visible", timeout=120_000)
-        # Wait for the kernel, then Run > Run All Cells.
+        # Wait for the kernel; select the explorer's cell; Run > Run All Above Selected Cell,
+        # then run the cell itself (the precomputed grids below it are not needed here).
         page.wait_for_selector(
             ".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000
         )
-        page.locator(".jp-NotebookPanel .jp-Notebook").first.click()
+        cell = page.locator(".jp-CodeCell").filter(has_text="explorer = gain_explorer").first
+        cell.scroll_into_view_if_needed(timeout=60_000)
+        cell.locator(".jp-InputPrompt").first.click()
         page.get_by_text("Run", exact=True).first.click()
-        page.get_by_text("Run All Cells", exact=True).first.click()
+        page.get_by_text("Run All Above Selected Cell", exact=True).first.click()
+        cell.locator(".jp-InputPrompt").first.click()
+        page.keyboard.press("Control+Enter")  # run the selected cell
         page.wait_for_function(
             f"() => {{ const s = ({_STATE})(); return s && s.src && s.status.includes('t_max'); }}",
             timeout=300_000,
@@ -167,7 +173,7 @@ def test_slider_release_resimulates(lab, browser):
         latency = time.monotonic() - t0
         after = page.evaluate(_STATE)
         print(
-            f"\nchapter opened and run in {t_ran:.1f} s; "
+            f"\nchapter opened and run down to the explorer in {t_ran:.1f} s; "
             f"slider release -> redrawn dashboard in JupyterLab: {latency:.2f} s"
         )
         assert after["status"] != before["status"] or after["src"] != before["src"]
