@@ -21,12 +21,13 @@ _REMOTE_ASSET = re.compile(
 def test_build_has_no_warnings(book_build):
     """`jupyter-book build . -W -n --keep-going` exits 0 and leaves no execution reports."""
     reports = book_build.html / "reports"
-    failed = sorted(p.name for p in reports.glob("*")) if reports.exists() else []
+    # One traceback log per failed chapter, e.g. reports/book/01_problem.err.log
+    failed = sorted(p for p in reports.rglob("*") if p.is_file()) if reports.exists() else []
     if book_build.returncode != 0 or failed:
         lines = "\n".join(book_build.warnings) or book_build.log[-4000:]
         detail = ""
-        for name in failed:
-            detail += f"\n--- {reports / name} ---\n" + (reports / name).read_text()[-3000:]
+        for path in failed:
+            detail += f"\n--- {path.relative_to(reports)} ---\n" + path.read_text()[-3000:]
         pytest.fail(
             f"book build exited {book_build.returncode} after {book_build.seconds:.0f} s\n"
             f"{lines}{detail}",
