@@ -521,34 +521,39 @@ def _closed_loop_batch(
 ):
     """:func:`_closed_loop` for every run b of a batch (leading axis), in parallel (prange).
 
-    Each run is exactly the single-run kernel on its own slices, so a batch reproduces the single
-    runs bit for bit; the runs are spread over the cores by numba's threading layer.
+    Each run is exactly the single-run kernel on its own inputs, so a batch reproduces the single
+    runs bit for bit; the runs are spread over the cores by numba's threading layer. Each run
+    works on private copies of its inputs and its own output buffer: views into the shared batch
+    arrays would share one reference count between the threads, and the atomic updates of a
+    count that two cores keep taking from each other serialise the runs.
     """
     for b in prange(z0.shape[0]):
+        o = np.zeros((n, out.shape[2]))
         r, st = _closed_loop(
-            z0[b],
+            z0[b].copy(),
             n,
             Ts,
             substeps[b],
-            beta[b],
-            beta_hat[b],
-            delta_beta[b],
-            df_arm[b],
-            df_obj[b],
-            lengths[b],
-            geom[b],
-            elbow[b],
-            dist[b],
-            traj[b],
-            R[b],
+            beta[b].copy(),
+            beta_hat[b].copy(),
+            delta_beta[b].copy(),
+            df_arm[b].copy(),
+            df_obj[b].copy(),
+            lengths[b].copy(),
+            geom[b].copy(),
+            elbow[b].copy(),
+            dist[b].copy(),
+            traj[b].copy(),
+            R[b].copy(),
             eps[b],
-            Delta[b],
-            Kf[b],
-            Kp[b],
+            Delta[b].copy(),
+            Kf[b].copy(),
+            Kp[b].copy(),
             mode[b],
             force_limit[b],
-            out[b],
+            o,
         )
+        out[b, :r] = o[:r]
         rows[b] = r
         status[b] = st
 
