@@ -97,11 +97,22 @@ class _Build:
 _BUILD_KEY = pytest.StashKey["_Build | None"]()
 
 
+def _needs_build(item) -> bool:
+    return "book_build" in getattr(item, "fixturenames", ())
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the tests that need the built book last, so that the rest runs during the build."""
+    late = [i for i in items if _needs_build(i)]
+    late.sort(key=lambda i: i.path.name != "test_book_build.py")  # the build's own test first
+    items[:] = [i for i in items if not _needs_build(i)] + late
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _start_book_build_early(request, tmp_path_factory):
     """Start the build at once if any selected test needs it (see the module docstring)."""
     build = None
-    if any("book_build" in getattr(item, "fixturenames", ()) for item in request.session.items):
+    if any(_needs_build(item) for item in request.session.items):
         build = _Build(tmp_path_factory.mktemp("book"))
     request.config.stash[_BUILD_KEY] = build
     yield

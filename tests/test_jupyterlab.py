@@ -14,6 +14,7 @@ import json
 import os
 import re
 import secrets
+import signal
 import socket
 import subprocess
 import sys
@@ -64,7 +65,10 @@ def lab(tmp_path_factory):
         f"--IdentityProvider.token={token}",
     ]
     log = open(tmp / "lab.log", "w")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+    # Its own process group: the kernels it starts can be stopped with it.
+    proc = subprocess.Popen(
+        cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+    )
     base = f"http://127.0.0.1:{port}/"
     try:
         deadline = time.monotonic() + 120
@@ -80,20 +84,32 @@ def lab(tmp_path_factory):
                 time.sleep(0.5)
         yield base, token
     finally:
-        try:
+        _stop(proc, base, token)
+        log.close()
+
+
+def _stop(proc: subprocess.Popen, base: str, token: str) -> None:
+    """Shut the kernels and the server down; the server's own shutdown can hang on an
+    extension, so after a grace period the process group gets SIGTERM, then SIGKILL."""
+    headers = {"Authorization": f"token {token}"}
+    try:
+        for kernel in _get(base + "api/kernels", token):
             req = urllib.request.Request(
-                base + "api/shutdown", method="POST", headers={"Authorization": f"token {token}"}
+                base + f"api/kernels/{kernel['id']}", method="DELETE", headers=headers
             )
             urllib.request.urlopen(req, timeout=10).close()
-            proc.wait(timeout=30)
-        except Exception:
-            proc.terminate()
+        req = urllib.request.Request(base + "api/shutdown", method="POST", headers=headers)
+        urllib.request.urlopen(req, timeout=10).close()
+        proc.wait(timeout=5)
+    except (OSError, subprocess.TimeoutExpired):
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            if proc.poll() is not None:
+                break
+            os.killpg(proc.pid, sig)
             try:
-                proc.wait(timeout=30)
+                proc.wait(timeout=5)
             except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait(timeout=30)
-        log.close()
+                pass
 
 
 def test_override_makes_markdown_open_as_notebook(lab):
