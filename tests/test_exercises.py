@@ -177,3 +177,54 @@ def test_ch4_property4_ratio(ratio):
     _wrong(ex.check_ch4_property4_ratio(1.0 / ratio))
     _wrong(ex.check_ch4_property4_ratio(1.0))
     _wrong(ex.check_ch4_property4_ratio(None))
+
+
+# ---------------------------------------------------------------- part II (chapters 5, 6, 8, 9)
+
+
+def test_ch5_kf_limit():
+    from dualarm.exercises import check_ch5_kf_limit
+    from dualarm.forceloop import force_loop
+
+    sc, q = ex._paper_start_config()
+    lam = np.linalg.eigvals(force_loop(sc, q).S_hat).real
+    assert check_ch5_kf_limit(2 / lam.max())  # real eigenvalues here: 2 / lambda_max
+    assert not check_ch5_kf_limit(1 / lam.max())
+    assert not check_ch5_kf_limit(lam.max() / 2)
+    assert not check_ch5_kf_limit(0.02)
+    assert not check_ch5_kf_limit(None).answered
+
+
+def test_ch6_t_max_doubled_R():
+    from dataclasses import replace
+
+    from dualarm import paper_scenario, reaching_time_bound
+    from dualarm.exercises import check_ch6_t_max_doubled_R
+
+    rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
+    c3 = 2 * rb.c3
+    by_hand = 2 / c3 * np.log1p(c3 / rb.c4 * np.sqrt(rb.V0))
+    assert check_ch6_t_max_doubled_R(by_hand)
+    assert not check_ch6_t_max_doubled_R(rb.t_max)
+    assert not check_ch6_t_max_doubled_R(rb.t_max / 2)
+    assert not check_ch6_t_max_doubled_R("soon")
+
+
+def test_ch8_precision():
+    from dualarm.exercises import check_ch8_precision
+
+    assert check_ch8_precision(0.05 / 15 * 1e3, 50.0)
+    assert not check_ch8_precision(0.05 / 15, 50.0)  # metres
+    assert not check_ch8_precision(0.03 / 15 * 1e3, 50.0)  # Delta_theta
+    assert not check_ch8_precision(3.333, 30.0)
+
+
+def test_ch9_margin():
+    from types import SimpleNamespace
+
+    from dualarm.exercises import check_ch9_margin
+
+    mc = SimpleNamespace(worst_ratio=0.483)
+    assert check_ch9_margin(0.517, mc)
+    assert not check_ch9_margin(0.483, mc)
+    assert not check_ch9_margin(1.2, mc)

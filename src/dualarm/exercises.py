@@ -29,6 +29,10 @@ __all__ = [
     "check_ch4_condition_top",
     "check_ch4_singular_x",
     "check_ch4_property4_ratio",
+    "check_ch5_kf_limit",
+    "check_ch6_t_max_doubled_R",
+    "check_ch8_precision",
+    "check_ch9_margin",
 ]
 
 
@@ -421,3 +425,107 @@ def check_ch4_property4_ratio(answer, expected: float | None = None) -> CheckRes
                               "of (13) over the path, and divide it by max(k_1'', k_2'') of the "
                               "arms alone.")
 
+
+
+# --------------------------------------------------------------------------------------------
+# Part II: chapters 5, 6, 8 and 9
+# --------------------------------------------------------------------------------------------
+
+def _paper_start_config():
+    from dualarm.bounds import path_configurations
+    from dualarm.scenario import paper_scenario
+
+    sc = paper_scenario()
+    return sc, path_configurations(sc, n=3)[0]
+
+
+def check_ch5_kf_limit(answer) -> CheckResult:
+    """Exercise 5.2: the largest k such that K_f = k I keeps the sampled force loop convergent at
+    the start pose, k < min_j 2 Re(lambda_j) / |lambda_j|^2 over the eigenvalues of S-hat.
+    Tolerance 1 % relative."""
+    k = _as_float(answer, "a number: the limit of k (1/kg)")
+    if isinstance(k, CheckResult):
+        return k
+    from dualarm.forceloop import force_loop
+
+    sc, q = _paper_start_config()
+    expected = force_loop(sc, q).kf_limit
+    lam_max = float(np.max(np.linalg.eigvals(force_loop(sc, q).S_hat).real))
+    if isclose(k, expected, rel_tol=1e-2):
+        return CheckResult(True, f"k < {expected:.4f}: the paper's K_f = 0.02 uses "
+                                 f"{0.02 / expected:.0%} of it.")
+    if isclose(k, 1.0 / lam_max, rel_tol=1e-2):
+        return CheckResult(False, "That is 1 / lambda_max (a deadbeat fastest mode), not the "
+                                  "stability limit: |1 - k lambda| < 1 allows k lambda up to 2.")
+    if isclose(k, lam_max / 2.0, rel_tol=1e-2):
+        return CheckResult(False, "Inverted: the limit is 2 / lambda_max, not lambda_max / 2.")
+    return CheckResult(False, f"{k:.4g} is not it. Take the eigenvalues of "
+                              "force_loop(sc, q).S_hat.")
+
+
+def check_ch6_t_max_doubled_R(answer) -> CheckResult:
+    """Exercise 6.2: t_max (26) for the 5 cm initial error when lambda_min(R) is doubled (eps and
+    the path bounds unchanged). Tolerance 1 % relative."""
+    t = _as_float(answer, "a number: t_max in s")
+    if isinstance(t, CheckResult):
+        return t
+    from dataclasses import replace
+
+    from dualarm.bounds import reaching_time_bound
+    from dualarm.scenario import paper_scenario
+
+    sc = replace(paper_scenario(), initial_error=(0.05, 0.0))
+    base = reaching_time_bound(sc)
+    gains = replace(sc.gains, R=np.asarray(sc.gains.R) * 2)
+    doubled = reaching_time_bound(replace(sc, gains=gains))
+    if isclose(t, doubled.t_max, rel_tol=1e-2):
+        return CheckResult(True, f"t_max = {doubled.t_max:.4f} s (from {base.t_max:.4f} s): "
+                                 "c3 doubles, c4 and V0 do not change.")
+    if isclose(t, base.t_max, rel_tol=1e-2):
+        return CheckResult(False, "That is t_max for the paper's R: c3 = 2 lambda_min(R) / k_r'' "
+                                  "doubles with R.")
+    if isclose(t, base.t_max / 2.0, rel_tol=1e-2):
+        return CheckResult(False, "Not exactly half: c3 also appears inside the logarithm.")
+    return CheckResult(False, f"{t:.4g} s is not it. Use t_max = (2/c3) ln(1 + (c3/c4) sqrt(V0)) "
+                              "with c3 doubled.")
+
+
+def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
+    """Exercise 8.1: the guaranteed precision Delta_x / K_p,x in mm for the paper's gains, and the
+    K_p,x (1/s) that gives 1 mm with the same layer. Tolerance 1 % relative."""
+    p = _as_float(precision_mm, "a number: the precision in mm")
+    if isinstance(p, CheckResult):
+        return p
+    k = _as_float(kp_for_1mm, "a number: K_p,x in 1/s")
+    if isinstance(k, CheckResult):
+        return k
+    from dualarm.scenario import Gains
+
+    g = Gains()
+    expected_p = g.Delta_vector[4] / g.Kp_vector[0] * 1e3
+    expected_k = g.Delta_vector[4] / 1e-3
+    if isclose(p, expected_p / 1e3, rel_tol=1e-2):
+        return CheckResult(False, "That is in metres: the question asks for millimetres.")
+    if not isclose(p, expected_p, rel_tol=1e-2):
+        return CheckResult(False, f"{p:.4g} mm is not Delta_x / K_p,x (Delta_x = 0.05, "
+                                  "K_p,x = 15 1/s).")
+    if not isclose(k, expected_k, rel_tol=1e-2):
+        return CheckResult(False, f"The precision is right; K_p,x = {k:.4g} 1/s is not: solve "
+                                  "Delta_x / K_p,x = 1 mm.")
+    return CheckResult(True, f"{expected_p:.2f} mm, and K_p,x = {expected_k:.0f} 1/s for 1 mm.")
+
+
+def check_ch9_margin(answer, mc) -> CheckResult:
+    """Exercise 9.1: the margin 1 - max ratio of a Monte Carlo (the fraction of the guaranteed
+    precision that the worst plant leaves unused). Tolerance 1e-3 absolute."""
+    m = _as_float(answer, "a number between 0 and 1")
+    if isinstance(m, CheckResult):
+        return m
+    expected = 1.0 - mc.worst_ratio
+    if isclose(m, expected, abs_tol=1e-3):
+        return CheckResult(True, f"margin {expected:.3f}: the worst plant uses "
+                                 f"{mc.worst_ratio:.1%} of the guaranteed precision.")
+    if isclose(m, mc.worst_ratio, abs_tol=1e-3):
+        return CheckResult(False, "That is the used fraction (the worst ratio); the margin is what "
+                                  "is left of 1.")
+    return CheckResult(False, f"{m:.4g} is not it: use mc.worst_ratio.")
