@@ -1,0 +1,58 @@
+"""A plain API reference generated from the docstrings, for the book's reference chapter.
+
+Sphinx autodoc would parse the numpydoc docstrings as reStructuredText, where the paper's
+notation (|s_i|, *, _) is markup; here each docstring is shown verbatim instead, under the
+function's signature, module by module, in the order of each module's ``__all__``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+
+__all__ = ["MODULES", "public_names", "api_markdown"]
+
+#: The modules of the reference, in the order of the paper.
+MODULES = (
+    "params", "arm", "closed_chain", "reduced", "plant", "symbolic", "threebody", "scenario",
+    "vsc", "simulate", "bounds", "forceloop", "chattering", "montecarlo", "plots", "drawing",
+    "widgets", "scene3d", "eqmap",
+)
+
+
+def public_names(module: str) -> list[str]:
+    """The names in ``dualarm.<module>.__all__`` (or its public callables if it has none)."""
+    mod = importlib.import_module(f"dualarm.{module}")
+    names = getattr(mod, "__all__", None)
+    if names is None:
+        names = [n for n, v in vars(mod).items() if not n.startswith("_") and callable(v)
+                 and getattr(v, "__module__", "") == mod.__name__]
+    return list(names)
+
+
+def _signature(obj) -> str:
+    target = getattr(obj, "py_func", obj)  # numba dispatchers: the Python function
+    try:
+        sig = inspect.signature(target)
+    except (TypeError, ValueError):
+        return ""
+    bare = [p.replace(annotation=inspect.Parameter.empty) for p in sig.parameters.values()]
+    return str(sig.replace(parameters=bare, return_annotation=inspect.Signature.empty))
+
+
+def api_markdown(modules=MODULES) -> str:
+    """Markdown: a section per module, its docstring's first paragraph, and each public name with
+    its signature and full docstring (verbatim)."""
+    out = []
+    for name in modules:
+        mod = importlib.import_module(f"dualarm.{name}")
+        summary = (inspect.getdoc(mod) or "").split("\n\n")[0].replace("\n", " ")
+        out.append(f"## `dualarm.{name}`\n\n{summary}\n")
+        for attr in public_names(name):
+            obj = getattr(mod, attr)
+            if not (callable(obj) or inspect.isclass(obj)):
+                continue
+            doc = inspect.getdoc(getattr(obj, "py_func", obj)) or "(no docstring)"
+            kind = "class" if inspect.isclass(obj) else "def"
+            out.append(f"### `{attr}`\n\n```text\n{kind} {attr}{_signature(obj)}\n\n{doc}\n```\n")
+    return "\n".join(out)

@@ -1,0 +1,20 @@
+"""The generated API reference covers every public name and shows real docstrings."""
+
+from dualarm.apiref import MODULES, api_markdown, public_names
+
+
+def test_every_public_callable_is_documented():
+    text = api_markdown()
+    for module in MODULES:
+        assert f"## `dualarm.{module}`" in text
+        for name in public_names(module):
+            assert f"### `{name}`" in text or not callable(
+                getattr(__import__(f"dualarm.{module}", fromlist=[name]), name)
+            ), (module, name)
+    assert "(no docstring)" not in text
+
+
+def test_kernels_show_their_python_signature_and_equation():
+    text = api_markdown(["vsc"])
+    assert "def control_torque(q, qd" in text
+    assert "(33)" in text
