@@ -70,6 +70,8 @@ sphinx:
     vendor_assets: tools/
     # tools/paper_eqnums.py: an equation labelled eq-13 is numbered (13), the paper's number.
     paper_eqnums: tools/
+    # tools/nbclient_wakeup.py: a cell must not stall until its timeout on a missed wake-up.
+    nbclient_wakeup: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -86,6 +88,7 @@ sphinx:
       - sphinxcontrib.bibtex
       - vendor_assets
       - paper_eqnums
+      - nbclient_wakeup
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.

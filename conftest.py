@@ -88,6 +88,7 @@ class ChapterItem(pytest.Item):
         from nbclient import NotebookClient
         from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
+        _nbclient_wakeup().apply()  # see tools/nbclient_wakeup.py
         nb = jupytext.read(self.path)
         timeout = self._timeout()
         client = NotebookClient(
@@ -138,6 +139,21 @@ class ChapterItem(pytest.Item):
 
     def reportinfo(self):
         return self.path, 0, f"chapter {self._relpath()}"
+
+
+def _nbclient_wakeup():
+    """tools/nbclient_wakeup.py, loaded by path (tools/ is not a package)."""
+    import importlib.util
+    import sys
+
+    name = "nbclient_wakeup"
+    if name not in sys.modules:
+        path = Path(__file__).resolve().parent / "tools" / f"{name}.py"
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        sys.modules[name] = module
+    return sys.modules[name]
 
 
 def _error_output(cell) -> list[str]:
