@@ -95,6 +95,8 @@ sphinx:
     html_static_path: [_vendor]
     mathjax_path: mathjax/es5/tex-chtml.js
     # In this order: RequireJS, the setup (tools/vendor_assets.py), the manager.
+    # Markdown outputs (the API reference) are parsed as MyST, so their labels can be linked.
+    nb_render_markdown_format: myst
     nb_ipywidgets_js:
       requirejs/require.js: {}
       widgets-setup.js: {}

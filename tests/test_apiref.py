@@ -18,3 +18,16 @@ def test_kernels_show_their_python_signature_and_equation():
     text = api_markdown(["vsc"])
     assert "def control_torque(q, qd" in text
     assert "(33)" in text
+
+
+def test_labels_are_unique_and_every_book_link_has_a_target():
+    import re
+    from pathlib import Path
+
+    labels = re.findall(r"^\((api-[^)]*)\)=", api_markdown(), re.M)
+    assert len(labels) == len(set(labels))
+    book = Path(__file__).parents[1] / "book"
+    used = set()
+    for f in book.glob("*.md"):
+        used |= set(re.findall(r"\{ref\}`[^`<]*<(api-[^>]*)>`", f.read_text(encoding="utf-8")))
+    assert used and used <= set(labels), sorted(used - set(labels))

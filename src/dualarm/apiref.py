@@ -10,14 +10,20 @@ from __future__ import annotations
 import importlib
 import inspect
 
-__all__ = ["MODULES", "public_names", "api_markdown"]
+__all__ = ["MODULES", "public_names", "documented", "api_markdown", "label"]
 
 #: The modules of the reference, in the order of the paper.
 MODULES = (
     "params", "arm", "closed_chain", "reduced", "plant", "symbolic", "threebody", "scenario",
-    "vsc", "simulate", "bounds", "forceloop", "chattering", "montecarlo", "plots", "drawing",
-    "widgets", "scene3d", "eqmap",
+    "vsc", "simulate", "bounds", "forceloop", "chattering", "montecarlo", "analysis", "exercises",
+    "plots", "modelplots", "drawing", "diagrams", "style", "widgets", "scene3d", "eqmap", "apiref",
 )
+
+
+def documented(module: str, name: str) -> bool:
+    """Whether ``dualarm.<module>.<name>`` has an entry (a label) on the API page."""
+    obj = getattr(importlib.import_module(f"dualarm.{module}"), name, None)
+    return obj is not None and (callable(obj) or inspect.isclass(obj))
 
 
 def public_names(module: str) -> list[str]:
@@ -28,6 +34,12 @@ def public_names(module: str) -> list[str]:
         names = [n for n, v in vars(mod).items() if not n.startswith("_") and callable(v)
                  and getattr(v, "__module__", "") == mod.__name__]
     return list(names)
+
+
+def label(module: str, name: str) -> str:
+    """The cross-reference label of ``dualarm.<module>.<name>`` on the API page."""
+    # Sphinx lowercases labels: mark capitals so that Replay and replay stay apart
+    return f"api-{module}-" + "".join(f"-{c.lower()}" if c.isupper() else c for c in name)
 
 
 def _signature(obj) -> str:
@@ -54,5 +66,6 @@ def api_markdown(modules=MODULES) -> str:
                 continue
             doc = inspect.getdoc(getattr(obj, "py_func", obj)) or "(no docstring)"
             kind = "class" if inspect.isclass(obj) else "def"
-            out.append(f"### `{attr}`\n\n```text\n{kind} {attr}{_signature(obj)}\n\n{doc}\n```\n")
+            out.append(f"({label(name, attr)})=\n### `{attr}`\n\n```text\n{kind} {attr}"
+                       f"{_signature(obj)}\n\n{doc}\n```\n")
     return "\n".join(out)
