@@ -27,3 +27,11 @@ def test_functions_and_tests_exist(entry):
 
 def test_markdown_has_a_row_per_equation():
     assert as_markdown().count("\n| (") == 38
+
+
+def test_function_links_point_at_api_entries():
+    from dualarm.apiref import api_markdown
+
+    labels = set(re.findall(r"^\((api-[^)]*)\)=", api_markdown(), re.M))
+    used = set(re.findall(r"<(api-[^>]*)>", as_markdown()))
+    assert len(used) >= 38 and used <= labels, sorted(used - labels)

@@ -228,3 +228,28 @@ def test_ch9_margin():
     assert check_ch9_margin(0.517, mc)
     assert not check_ch9_margin(0.483, mc)
     assert not check_ch9_margin(1.2, mc)
+
+
+def test_ch7_fn_error():
+    from dualarm import paper_scenario, simulate
+    from dualarm.exercises import check_ch7_fn_error
+
+    r = simulate(paper_scenario(), 2.0)
+    late = r.t >= 1.0
+    assert check_ch7_fn_error(np.abs(r.e_f[late, 3]).max(), r)
+    assert not check_ch7_fn_error(np.abs(r.e_f[:, 3]).max(), r)
+    assert not check_ch7_fn_error(np.abs(r.e_f[late, 0]).max(), r)
+
+
+def test_ch10_envelope():
+    from dataclasses import replace
+
+    from dualarm import paper_scenario, reaching_time_bound
+    from dualarm.bounds import reaching_envelope
+    from dualarm.exercises import check_ch10_envelope
+
+    rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
+    p, c = reaching_envelope(0.0, rb, printed=True), reaching_envelope(0.0, rb)
+    assert check_ch10_envelope(p, c)
+    assert not check_ch10_envelope(c, p)
+    assert not check_ch10_envelope(p, 2 * c)

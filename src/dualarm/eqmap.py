@@ -126,10 +126,15 @@ def resolve(path: str):
 
 
 def as_markdown() -> str:
-    """The map as a Markdown table: equation, what it is, functions, tests."""
+    """The map as a MyST Markdown table: equation, what it is, functions (linked to their
+    entries in the API reference), tests."""
+    from dualarm.apiref import label
+
     rows = ["| Eq. | What | Implemented by | Checked by |", "|---|---|---|---|"]
     for e in EQUATIONS:
-        funcs = ", ".join(f"`dualarm.{f}`" for f in e.functions)
+        funcs = ", ".join(
+            f"{{ref}}`dualarm.{f} <{label(*f.rsplit('.', 1))}>`" for f in e.functions
+        )
         tests = ", ".join(f"`{t}`" for t in e.tests)
         rows.append(f"| ({e.number}) | {e.what} | {funcs} | {tests} |")
     return "\n".join(rows)

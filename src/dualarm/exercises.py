@@ -33,6 +33,8 @@ __all__ = [
     "check_ch6_t_max_doubled_R",
     "check_ch8_precision",
     "check_ch9_margin",
+    "check_ch7_fn_error",
+    "check_ch10_envelope",
 ]
 
 
@@ -529,3 +531,45 @@ def check_ch9_margin(answer, mc) -> CheckResult:
         return CheckResult(False, "That is the used fraction (the worst ratio); the margin is what "
                                   "is left of 1.")
     return CheckResult(False, f"{m:.4g} is not it: use mc.worst_ratio.")
+
+
+def check_ch7_fn_error(answer, result) -> CheckResult:
+    """Exercise 7.1: max |f_n - f_nd| (N) after the start-up transient (t >= 1 s) of a run.
+    Tolerance 1e-3 relative."""
+    e = _as_float(answer, "a number: the largest contact-force error in N")
+    if isinstance(e, CheckResult):
+        return e
+    late = result.t >= 1.0
+    expected = float(np.abs(result.e_f[late, 3]).max())
+    whole = float(np.abs(result.e_f[:, 3]).max())
+    if isclose(e, expected, rel_tol=1e-3):
+        return CheckResult(True, f"{expected:.3f} N, {expected / 50:.1%} of the smallest |f_nd|.")
+    if isclose(e, whole, rel_tol=1e-3):
+        return CheckResult(False, "That includes the start-up transient of the sampled force loop; "
+                                  "take t >= 1 s only.")
+    return CheckResult(False, f"{e:.4g} N is not it: use result.e_f[:, 3] on result.t >= 1.")
+
+
+def check_ch10_envelope(printed, corrected) -> CheckResult:
+    """Exercise 10.1: the envelope (28) at t = 0 for the 5 cm initial error, as printed
+    (sqrt(2/k_r'')) and corrected (sqrt(2/k_r')). Tolerance 1e-3 relative."""
+    a = _as_float(printed, "a number: (28) as printed at t = 0")
+    if isinstance(a, CheckResult):
+        return a
+    b = _as_float(corrected, "a number: (28) corrected at t = 0")
+    if isinstance(b, CheckResult):
+        return b
+    from dataclasses import replace
+
+    from dualarm.bounds import reaching_envelope, reaching_time_bound
+    from dualarm.scenario import paper_scenario
+
+    rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
+    ep, ec = float(reaching_envelope(0.0, rb, printed=True)), float(reaching_envelope(0.0, rb))
+    if isclose(a, ec, rel_tol=1e-3) and isclose(b, ep, rel_tol=1e-3):
+        return CheckResult(False, "Swapped: the printed (28) uses k_r'' (the larger eigenvalue).")
+    if isclose(a, ep, rel_tol=1e-3) and isclose(b, ec, rel_tol=1e-3):
+        return CheckResult(True, f"{ep:.3f} < ||s(0)|| = {np.linalg.norm(rb.s0):.3f} < {ec:.3f}: "
+                                 "only the corrected envelope bounds ||s|| at t = 0.")
+    return CheckResult(False, "Not both right: evaluate reaching_envelope(0.0, bound, printed=...) "
+                              "for the 5 cm initial error.")
