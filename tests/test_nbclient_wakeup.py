@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import importlib.util
 import sys
 import time
@@ -39,6 +40,12 @@ def wakeup(monkeypatch):
     return mod, calls
 
 
+def _run(coro):
+    """asyncio.run in a thread of its own: the session's playwright may own this one's loop."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        return pool.submit(asyncio.run, coro).result()
+
+
 class _Channel:
     def __init__(self, queued_in: float | None):
         self.queued = None if queued_in is None else time.monotonic() + queued_in
@@ -47,7 +54,7 @@ class _Channel:
 def test_message_is_picked_up_within_a_slice(wakeup):
     _, calls = wakeup
     t0 = time.monotonic()
-    msg = asyncio.run(AsyncZMQSocketChannel.get_msg(_Channel(0.2), timeout=30))
+    msg = _run(AsyncZMQSocketChannel.get_msg(_Channel(0.2), timeout=30))
     assert msg == {"msg": "reply"}
     assert time.monotonic() - t0 < 1.0  # not the 30 s timeout
     assert all(c is not None and c <= 0.05 + 1e-9 for c in calls)
@@ -56,13 +63,13 @@ def test_message_is_picked_up_within_a_slice(wakeup):
 def test_timeout_still_raises_empty(wakeup):
     t0 = time.monotonic()
     with pytest.raises(Empty):
-        asyncio.run(AsyncZMQSocketChannel.get_msg(_Channel(None), timeout=0.3))
+        _run(AsyncZMQSocketChannel.get_msg(_Channel(None), timeout=0.3))
     assert 0.29 <= time.monotonic() - t0 < 1.0
 
 
 def test_no_timeout_waits_in_slices(wakeup):
     _, calls = wakeup
-    asyncio.run(AsyncZMQSocketChannel.get_msg(_Channel(0.2), timeout=None))
+    _run(AsyncZMQSocketChannel.get_msg(_Channel(0.2), timeout=None))
     assert len(calls) >= 3 and all(c == 0.05 for c in calls)
 
 
