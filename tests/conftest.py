@@ -1,4 +1,5 @@
-"""Shared fixtures for the book tests: the built HTML book, a local web server, headless Chromium.
+"""Shared fixtures for the book tests: the built HTML book, a local web server, headless
+Chromium, and JupyterLab started as the README says.
 
 The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
 needs only one core, so when a selected test asks for ``book_build`` the build starts in a
@@ -11,12 +12,17 @@ from __future__ import annotations
 import contextlib
 import functools
 import http.server
+import json
 import os
+import secrets
 import shutil
+import signal
+import socket
 import subprocess
 import sys
 import threading
 import time
+import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -180,3 +186,103 @@ def browser():
             yield b
         finally:
             b.close()
+
+
+@dataclass
+class LabServer:
+    """A running ``jupyter lab`` on 127.0.0.1: its base URL and token."""
+
+    base: str
+    token: str
+    log: Path
+
+    def get(self, path: str) -> dict | list:
+        """GET ``base + path`` from the REST API, parsed."""
+        req = urllib.request.Request(self.base + path, headers=self._auth())
+        with urllib.request.urlopen(req, timeout=30) as r:
+            return json.loads(r.read())
+
+    def request(self, path: str, method: str) -> None:
+        req = urllib.request.Request(self.base + path, method=method, headers=self._auth())
+        urllib.request.urlopen(req, timeout=10).close()
+
+    def _auth(self) -> dict:
+        return {"Authorization": f"token {self.token}"}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def run_jupyterlab(tmp: Path):
+    """``JUPYTER_CONFIG_PATH=.jupyter jupyter lab`` from the repository root, exactly as in the
+    README, on 127.0.0.1 with a random token; the user's own configuration, settings, workspaces
+    and runtime files are kept out of the way in ``tmp``. Yields a :class:`LabServer`."""
+    port, token = _free_port(), secrets.token_hex(16)
+    env = dict(os.environ)
+    env.update(
+        JUPYTER_CONFIG_PATH=".jupyter",  # as in the README, relative to the repository root
+        JUPYTER_CONFIG_DIR=str(tmp / "config"),
+        JUPYTERLAB_SETTINGS_DIR=str(tmp / "settings"),
+        JUPYTERLAB_WORKSPACES_DIR=str(tmp / "workspaces"),
+        JUPYTER_RUNTIME_DIR=str(tmp / "runtime"),
+    )
+    exe = Path(sys.executable).with_name("jupyter")
+    cmd = [
+        str(exe) if exe.exists() else "jupyter",
+        "lab",
+        "--no-browser",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        "--ServerApp.port_retries=0",
+        f"--IdentityProvider.token={token}",
+    ]
+    logpath = tmp / "lab.log"
+    with open(logpath, "w") as log:
+        # Its own process group: the kernels it starts can be stopped with it.
+        proc = subprocess.Popen(
+            cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+        )
+        lab = LabServer(f"http://127.0.0.1:{port}/", token, logpath)
+        try:
+            deadline = time.monotonic() + 120
+            while True:
+                if proc.poll() is not None:
+                    pytest.fail("jupyter lab exited:\n" + logpath.read_text()[-3000:])
+                try:
+                    lab.get("api/status")
+                    break
+                except OSError:
+                    if time.monotonic() > deadline:
+                        pytest.fail("jupyter lab did not answer in 120 s")
+                    time.sleep(0.5)
+            yield lab
+        finally:
+            _stop_jupyterlab(proc, lab)
+
+
+def _stop_jupyterlab(proc: subprocess.Popen, lab: LabServer) -> None:
+    """Shut the kernels and the server down; the server's own shutdown can hang on an
+    extension, so after a grace period its process group gets SIGTERM, then SIGKILL."""
+    try:
+        for kernel in lab.get("api/kernels"):
+            lab.request(f"api/kernels/{kernel['id']}", "DELETE")
+        lab.request("api/shutdown", "POST")
+        proc.wait(timeout=5)
+    except (OSError, subprocess.TimeoutExpired):
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            if proc.poll() is not None:
+                break
+            os.killpg(proc.pid, sig)
+            with contextlib.suppress(subprocess.TimeoutExpired):
+                proc.wait(timeout=5)
+
+
+@pytest.fixture(scope="session")
+def jupyterlab(tmp_path_factory):
+    """One JupyterLab server for the session (see :func:`run_jupyterlab`)."""
+    with run_jupyterlab(tmp_path_factory.mktemp("lab")) as lab:
+        yield lab
