@@ -8,12 +8,16 @@
   slider change re-simulates and replaces the one image in place, and the reset button returns
   to the paper's values with a single re-run;
 * the static grid: precomputed panels switched by a slider through a front-end link (so it
-  works in the static HTML book without a kernel).
+  works in the static HTML book without a kernel);
+* the reaching explorer of chapter 6: t_max (26) and the measured reaching time move the right
+  way with R, eps and Delta, every update draws a new figure, the UI re-runs on release, the
+  static R x eps grid has one panel per pair, and bad values raise naming the parameter.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import ipywidgets as w
 import numpy as np
@@ -22,11 +26,18 @@ from ipywidgets.widgets.widget_link import Link
 
 from dualarm import paper_scenario, reaching_time_bound
 from dualarm.widgets import (
+    REACHING_SLIDERS,
     SLIDERS,
     ExplorerOutput,
+    ReachingOutput,
     base_values,
     explorer_update,
     gain_explorer,
+    reaching_base,
+    reaching_explorer,
+    reaching_grid,
+    reaching_scenario,
+    reaching_update,
     scenario_from_values,
     static_grid,
 )
@@ -145,3 +156,121 @@ def test_static_grid_links_slider_and_panels():
     assert isinstance(link, Link)
     assert link.source == (grid.selector, "index") and link.target == (grid.stack, "selected_index")
     assert not math.isnan(grid.outputs[0].t_max)
+
+
+# --- the reaching explorer (chapter 6) -----------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def reaching_paper():
+    return reaching_update({})
+
+
+def test_reaching_base_is_the_chapter_run(reaching_paper):
+    base = reaching_base()
+    assert base == replace(paper_scenario(), initial_error=(0.05, 0.0))
+    assert reaching_scenario({}) == base
+    out = reaching_paper
+    assert isinstance(out, ReachingOutput) and out.ok, out.message
+    assert out.scenario == base
+    assert out.t_max == pytest.approx(reaching_time_bound(base, "path").t_max)
+    # About 1.1 t_max simulated, so the figure shows t_max; the envelope (28) holds.
+    assert out.result.t[-1] >= out.t_max
+    assert 0.0 < out.t_reach < out.t_max
+    assert out.envelope_ratio <= 1.0
+    assert out.png.startswith(b"\x89PNG") and len(out.figure.axes) == 1
+    assert f"{out.t_max:.3f}" in out.message and f"{out.t_reach:.3f}" in out.message
+
+
+def test_reaching_update_eps_shortens_t_max(reaching_paper):
+    base = reaching_paper
+    out = reaching_update({"eps": 10.0})
+    assert out.scenario.gains.eps == 10.0
+    assert out.figure is not None and out.figure is not base.figure and out.png != base.png
+    assert out.t_max < base.t_max  # (26): c4 grows with eps
+    assert out.t_reach <= base.t_reach
+    assert out.t_max == pytest.approx(reaching_time_bound(out.scenario).t_max)
+
+
+def test_reaching_update_R_shortens_both(reaching_paper):
+    base = reaching_paper
+    out = reaching_update({"R_scale": 2.0}, draw=False)
+    np.testing.assert_allclose(
+        np.diag(out.scenario.gains.R_matrix), 2.0 * np.diag(base.scenario.gains.R_matrix)
+    )
+    assert out.bound.c3 == pytest.approx(2.0 * base.bound.c3)  # (27): c3 = 2 lambda_min(R)/k_r''
+    assert out.t_max < base.t_max and out.t_reach < base.t_reach
+    weaker = reaching_update({"R_scale": 0.5}, draw=False)
+    assert weaker.t_max > base.t_max and weaker.t_reach > base.t_reach
+    assert weaker.figure is None and weaker.png == b""
+
+
+def test_reaching_update_Delta_moves_only_the_measured_time(reaching_paper):
+    base = reaching_paper
+    out = reaching_update({"Delta_scale": 10.0}, draw=False)
+    np.testing.assert_allclose(
+        out.scenario.gains.Delta_vector, 10.0 * base.scenario.gains.Delta_vector
+    )
+    assert out.t_max == pytest.approx(base.t_max)  # Theorem 1 does not see Delta
+    assert out.t_reach < base.t_reach  # a thicker boundary layer is reached sooner
+
+
+@pytest.mark.parametrize(
+    ("call", "exc", "words"),
+    [
+        (lambda: reaching_update({"eps": 0.0}), ValueError, ("eps", "(0.0, inf)")),
+        (lambda: reaching_update({"R_scale": -2.0}), ValueError, ("R_scale", "(0.0, inf)")),
+        (lambda: reaching_update({"Delta_scale": math.nan}), ValueError, ("Delta_scale",)),
+        (lambda: reaching_update({"eps": "big"}), TypeError, ("eps", "real number")),
+        (lambda: reaching_update({"R": 2.0}), ValueError, ("unknown", "R_scale")),
+        (lambda: reaching_update([("eps", 1.0)]), TypeError, ("values", "dict")),
+        (lambda: reaching_update({}, t_final=-1.0), ValueError, ("t_final", "(0.0, 20.0]")),
+        (lambda: reaching_update({}, base_scenario="paper"), TypeError, ("scenario",)),
+        (lambda: reaching_grid(R_scale=()), ValueError, ("R_scale", "at least one")),
+        (lambda: reaching_grid(eps=(1.0, 0.0)), ValueError, ("eps", "(0.0, inf)")),
+        (lambda: reaching_grid(eps=3.0), TypeError, ("eps", "sequence")),
+        (lambda: reaching_grid(Delta_scale=-1.0), ValueError, ("Delta_scale",)),
+        (lambda: reaching_explorer(run=False).set_values({"eps": -1.0}), ValueError, ("eps",)),
+    ],
+)
+def test_reaching_bad_values_raise(call, exc, words):
+    with pytest.raises(exc) as info:
+        call()
+    for word in words:
+        assert word in str(info.value)
+
+
+def test_reaching_explorer_release_reruns_in_place():
+    ui = reaching_explorer()
+    assert isinstance(ui, w.VBox) and set(ui.sliders) == set(REACHING_SLIDERS)
+    assert all(isinstance(s, w.FloatLogSlider) for s in ui.sliders.values())
+    assert all(not s.continuous_update for s in ui.sliders.values())
+    first, image = ui.last, ui.image
+    assert first.ok and image.value == first.png
+    ui.sliders["eps"].value = 10.0  # what a release sends
+    assert ui.last is not first and ui.last.scenario.gains.eps == 10.0
+    assert ui.image is image and image.value == ui.last.png != first.png
+    assert ui.last.t_max < first.t_max
+    assert f"{ui.last.t_max:.3f}" in ui.status.value
+    ui.reset_button.click()
+    assert ui.values() == {"R_scale": 1.0, "eps": 1.0, "Delta_scale": 1.0}
+    assert ui.last.scenario == reaching_base()
+
+
+def test_reaching_grid_has_one_panel_per_pair():
+    grid = reaching_grid(R_scale=(0.5, 2.0), eps=(1.0, 100.0))
+    assert [len(row) for row in grid.outputs] == [2, 2]
+    assert len(grid.stack.children) == 2
+    assert all(len(inner.children) == 2 for inner in grid.stack.children)
+    sc = [[o.scenario.gains for o in row] for row in grid.outputs]
+    assert [g.eps for g in sc[0]] == [1.0, 100.0]
+    assert sc[1][0].R_matrix[0, 0] == 4.0 * sc[0][0].R_matrix[0, 0]
+    t_max = np.array([[o.t_max for o in row] for row in grid.outputs])
+    assert np.all(np.diff(t_max, axis=0) < 0) and np.all(np.diff(t_max, axis=1) < 0)
+    # Front-end links (no kernel needed): R picks the inner stack, eps the panel in every one.
+    assert all(isinstance(link, Link) for link in grid.links) and len(grid.links) == 3
+    assert grid.links[0].source == (grid.R_selector, "index")
+    assert grid.links[0].target == (grid.stack, "selected_index")
+    targets = [link.target for link in grid.links[1:]]
+    assert targets == [(inner, "selected_index") for inner in grid.stack.children]
+    assert all(link.source == (grid.eps_selector, "index") for link in grid.links[1:])

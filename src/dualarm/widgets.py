@@ -24,6 +24,13 @@ Delta is not uniform within a block), ``Kf`` (all four), ``Kp`` (both), ``Ts`` (
 Without a kernel (the static HTML book) a slider cannot re-simulate. :func:`static_grid`
 precomputes a few runs along one slider and switches between their dashboards with a
 front-end link (``jslink``), which the static page keeps working.
+
+The reaching explorer of the chapter on Theorem 1 (:func:`reaching_explorer`) has sliders for
+R (a factor on the base R, so on lambda_min(R)), eps and Delta only. A release re-simulates a
+short reaching run (:func:`reaching_update`: the object 5 cm off its path, about 1.1 t_max of
+simulated time) and redraws ||s(t)|| against the corrected envelope (28), the bound t_max of
+(26) and the measured reaching time (:func:`dualarm.plots.reaching_phase`). Its static
+counterpart :func:`reaching_grid` holds precomputed runs on an R x eps grid.
 """
 
 from __future__ import annotations
@@ -38,8 +45,14 @@ import ipywidgets as w
 import numpy as np
 from matplotlib.figure import Figure
 
-from dualarm import style
-from dualarm.bounds import measured_reaching_time, reaching_time_bound
+from dualarm import _validate, style
+from dualarm.bounds import (
+    ReachingBound,
+    measured_reaching_time,
+    reaching_envelope,
+    reaching_time_bound,
+)
+from dualarm.plots import reaching_phase
 from dualarm.scenario import Scenario, paper_scenario
 from dualarm.simulate import SimResult, simulate
 
@@ -55,6 +68,16 @@ __all__ = [
     "gain_explorer",
     "StaticGrid",
     "static_grid",
+    "REACHING_SLIDERS",
+    "ReachingOutput",
+    "ReachingExplorer",
+    "ReachingGrid",
+    "reaching_base",
+    "reaching_scenario",
+    "reaching_horizon",
+    "reaching_update",
+    "reaching_explorer",
+    "reaching_grid",
 ]
 
 
@@ -327,7 +350,10 @@ def explorer_update(
 
 
 def _make_slider(key: str, value: float):
-    spec = SLIDERS[key]
+    return _slider(SLIDERS[key], value)
+
+
+def _slider(spec: SliderSpec, value: float):
     common = {
         "description": spec.label,
         "continuous_update": False,
@@ -451,6 +477,14 @@ def gain_explorer(
     return GainExplorer(scenario, t_final=t_final, run=run)
 
 
+def _panel(message: str, ok: bool, png: bytes, max_width: str = "900px") -> w.VBox:
+    """One precomputed panel: the coloured message line above the figure's PNG."""
+    color = "#006400" if ok else "#B22222"
+    msg = w.HTML(f'<span style="color:{color}">{html.escape(message)}</span>')
+    img = w.Image(value=png, format="png", layout=w.Layout(width="100%", max_width=max_width))
+    return w.VBox([msg, img])
+
+
 class StaticGrid(w.VBox):
     """Precomputed explorer panels along one slider; see :func:`static_grid`.
 
@@ -472,14 +506,7 @@ class StaticGrid(w.VBox):
         if not grid:
             raise ValueError("grid must hold at least one value")
         self.outputs = [explorer_update({key: v, "t_final": t_final}, base) for v in grid]
-        panels = []
-        for out in self.outputs:
-            color = "#006400" if out.ok else "#B22222"
-            msg = w.HTML(f'<span style="color:{color}">{html.escape(out.message)}</span>')
-            img = w.Image(
-                value=out.png, format="png", layout=w.Layout(width="100%", max_width="900px")
-            )
-            panels.append(w.VBox([msg, img]))
+        panels = [_panel(out.message, out.ok, out.png) for out in self.outputs]
         self.stack = w.Stack(panels, selected_index=0)
         spec = SLIDERS[key]
         self.selector = w.SelectionSlider(
@@ -505,3 +532,380 @@ def static_grid(
     simulation; each panel shows the dashboard and the message of :func:`explorer_update`.
     """
     return StaticGrid(key, grid, base_scenario, t_final)
+
+
+# --- The reaching-phase explorer (chapter 6): R, eps and Delta against Theorem 1 -------------
+
+#: The reaching explorer's sliders, by value key (log scale: lo, hi, step are exponents of 10).
+#: ``R_scale`` multiplies the base scenario's R (so lambda_min(R) scales with it), ``eps`` is
+#: the switching gain of (24), ``Delta_scale`` multiplies the boundary layer Delta.
+REACHING_SLIDERS: dict[str, SliderSpec] = {
+    "R_scale": SliderSpec("R × base R", -0.6, 0.6, 0.05, "log"),
+    "eps": SliderSpec("ε", -1.0, 2.0, 0.05, "log"),
+    "Delta_scale": SliderSpec("Δ × base Δ", -1.0, 1.0, 0.05, "log"),
+}
+
+#: The chapter's reaching run: the paper's scenario with the object 5 cm off in x, at rest.
+REACHING_INITIAL_ERROR = (0.05, 0.0)
+
+#: Simulated time of a reaching run, s: long enough to show t_max (26), at least T_MIN, at most
+#: T_CAP (see :func:`reaching_horizon`).
+REACHING_T_MIN = 0.4
+REACHING_T_CAP = 3.0
+
+
+def reaching_base(scenario: Scenario | None = None) -> Scenario:
+    """The reaching explorer's base: ``scenario``, or the paper's with x(0) = x_d(0) + 5 cm."""
+    if scenario is None:
+        return replace(paper_scenario(), initial_error=REACHING_INITIAL_ERROR)
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
+    return scenario
+
+
+def _check_reaching_values(values) -> dict[str, float]:
+    if not isinstance(values, dict):
+        raise TypeError(f"values must be a dict of {list(REACHING_SLIDERS)}, got {values!r}")
+    unknown = set(values) - set(REACHING_SLIDERS)
+    if unknown:
+        raise ValueError(
+            f"unknown reaching-explorer values {sorted(unknown)}; known: {list(REACHING_SLIDERS)}"
+        )
+    out = {"R_scale": 1.0, "eps": None, "Delta_scale": 1.0}
+    for key, v in values.items():
+        out[key] = _validate.real(v, key, lo=0.0, lo_open=True, hi_open=True)
+    return out
+
+
+def reaching_scenario(values: dict, base: Scenario | None = None) -> Scenario:
+    """The scenario the reaching sliders ``values`` describe, on top of ``base``.
+
+    Parameters
+    ----------
+    values : dict
+        Any of ``R_scale`` (R = R_scale x base R: lambda_min(R) of (31) scales with it),
+        ``eps`` (epsilon of (24)), ``Delta_scale`` (Delta = Delta_scale x base Delta). Each must
+        be a real number in (0, inf); missing keys keep the base value.
+    base : Scenario, optional
+        Default :func:`reaching_base` (the paper's, 5 cm initial error in x).
+
+    Raises
+    ------
+    TypeError
+        ``values`` is not a dict, or a value is not a real number.
+    ValueError
+        An unknown key, or a value outside (0, inf) (the message names it).
+    """
+    v = _check_reaching_values(values)
+    base = reaching_base(base)
+    g = base.gains
+    r = np.asarray(g.R, dtype=float)
+    scaled_r = r * v["R_scale"]
+    R = tuple(float(x) for x in scaled_r) if r.shape == (6,) else scaled_r
+    eps = g.eps if v["eps"] is None else v["eps"]
+    delta = tuple(float(d) for d in g.Delta_vector * v["Delta_scale"])
+    if v["R_scale"] == 1.0 and v["Delta_scale"] == 1.0 and eps == g.eps:
+        return base
+    return replace(base, gains=replace(g, R=R, eps=float(eps), Delta=delta))
+
+
+def reaching_horizon(t_max: float) -> float:
+    """Simulated time of a reaching run: 1.1 t_max, within [REACHING_T_MIN, REACHING_T_CAP] s."""
+    if not math.isfinite(t_max):
+        return REACHING_T_CAP
+    return float(min(max(1.1 * t_max, REACHING_T_MIN), REACHING_T_CAP))
+
+
+@dataclass
+class ReachingOutput:
+    """What one reaching-explorer update produced.
+
+    Attributes
+    ----------
+    values : dict
+        The slider values used (``R_scale``, ``eps``, ``Delta_scale``).
+    scenario : Scenario
+    bound : ReachingBound
+        t_max, c3, c4, V0, k_r', k_r'' of (26)-(27), path method.
+    result : SimResult
+    t_reach : float
+        Measured reaching time: first instant with every |s_i| <= Delta_i (inf if never).
+    t_max : float
+        The bound (26).
+    envelope_ratio : float
+        max ||s(t)|| / envelope (28) (corrected) over the reaching phase; <= 1 means the
+        envelope holds (nan when there is no reaching phase).
+    figure : matplotlib Figure or None
+        :func:`dualarm.plots.reaching_phase`.
+    png : bytes
+    message : str
+    ok : bool
+        The run completed and reached the boundary layer.
+    elapsed : float
+        Wall time, s.
+    """
+
+    values: dict
+    scenario: Scenario
+    bound: ReachingBound
+    result: SimResult
+    t_reach: float
+    t_max: float
+    envelope_ratio: float
+    figure: Figure | None = None
+    png: bytes = b""
+    message: str = ""
+    ok: bool = False
+    elapsed: float = 0.0
+
+
+def reaching_update(
+    values: dict,
+    base_scenario: Scenario | None = None,
+    *,
+    t_final: float | None = None,
+    draw: bool = True,
+) -> ReachingOutput:
+    """Re-simulate the reaching phase with the slider ``values`` and compare it with Theorem 1.
+
+    Computes the bound t_max of (26)-(27) (path method: k_r', k_r'' from the eigenvalues of H
+    along the path), simulates the closed loop for ``t_final`` s, measures the reaching time
+    and the ratio of ||s(t)|| to the corrected envelope (28), and draws
+    :func:`dualarm.plots.reaching_phase`.
+
+    Parameters
+    ----------
+    values : dict
+        Slider values, see :func:`reaching_scenario`.
+    base_scenario : Scenario, optional
+        Default :func:`reaching_base` (the paper's, 5 cm initial error in x).
+    t_final : float, optional
+        Simulated time, s, in (0, 20]. Default :func:`reaching_horizon` of t_max (about 1.1
+        t_max, so the figure shows t_max).
+    draw : bool
+        Draw the figure and its PNG (False: numbers only).
+
+    Returns
+    -------
+    ReachingOutput
+
+    Raises
+    ------
+    TypeError, ValueError
+        For invalid ``values`` (see :func:`reaching_scenario`) or ``t_final``.
+    """
+    t0 = time.perf_counter()
+    scenario = reaching_scenario(values, base_scenario)
+    if t_final is not None:
+        t_final = _validate.real(t_final, "t_final", lo=0.0, hi=20.0, lo_open=True)
+    bound = reaching_time_bound(scenario, "path")
+    horizon = reaching_horizon(bound.t_max) if t_final is None else t_final
+    result = simulate(scenario, horizon)
+    t_reach = measured_reaching_time(result)
+    phase = result.t <= (t_reach if math.isfinite(t_reach) else result.t[-1])
+    env = reaching_envelope(result.t[phase], bound)
+    norm = np.linalg.norm(result.s[phase], axis=1)
+    ratio = float(np.max(norm / env)) if bound.t_max > 0 and np.all(env > 0) else math.nan
+    g = scenario.gains
+    lam_r = float(np.linalg.eigvalsh(g.R_matrix)[0])
+    reach = f"{t_reach:.3f} s" if math.isfinite(t_reach) else "not reached"
+    head = "completed" if result.success else f"DIVERGED: {result.message}"
+    message = (
+        f"{head}; λ_min(R) = {lam_r:.4g}, ε = {g.eps:.3g}, Δ × {values.get('Delta_scale', 1.0):.3g}"
+        f": measured reaching time {reach}, t_max (26) = {bound.t_max:.3f} s; "
+        f"max ‖s‖ / envelope (28) = {ratio:.3f}"
+    )
+    out = ReachingOutput(
+        values=dict(values),
+        scenario=scenario,
+        bound=bound,
+        result=result,
+        t_reach=t_reach,
+        t_max=bound.t_max,
+        envelope_ratio=ratio,
+        message=message,
+        ok=bool(result.success and math.isfinite(t_reach)),
+    )
+    if draw and len(result.t) > 1:
+        out.figure = reaching_phase(result, bound, t_reach)
+        out.png = _png(out.figure)
+    out.elapsed = time.perf_counter() - t0
+    return out
+
+
+class ReachingExplorer(w.VBox):
+    """Sliders for R, eps and Delta that re-simulate the reaching phase; see
+    :func:`reaching_explorer`.
+
+    Attributes
+    ----------
+    sliders : dict[str, ipywidgets.FloatLogSlider]
+        By key of :data:`REACHING_SLIDERS`; released-only (``continuous_update=False``).
+    image : ipywidgets.Image
+        :func:`dualarm.plots.reaching_phase`, replaced in place on every update.
+    status : ipywidgets.HTML
+        The message of the last update.
+    reset_button : ipywidgets.Button
+    last : ReachingOutput or None
+    """
+
+    def __init__(self, scenario: Scenario | None = None, run: bool = True):
+        self.base_scenario = reaching_base(scenario)
+        self.base = {
+            k: (self.base_scenario.gains.eps if k == "eps" else 1.0) for k in REACHING_SLIDERS
+        }
+        self.sliders = {k: _slider(REACHING_SLIDERS[k], v) for k, v in self.base.items()}
+        self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width="760px"))
+        self.status = w.HTML(value="<i>not run yet</i>")
+        self.reset_button = w.Button(description="back to the base values")
+        self.last: ReachingOutput | None = None
+        self._hold = False
+        for s in self.sliders.values():
+            s.observe(self._on_change, names="value")
+        self.reset_button.on_click(lambda _b: self.reset())
+        controls = w.VBox([*self.sliders.values(), self.reset_button])
+        super().__init__([controls, self.status, self.image])
+        self.add_class("dualarm-reaching-explorer")
+        if run:
+            self.update()
+
+    def values(self) -> dict:
+        """The current slider values."""
+        return {k: float(s.value) for k, s in self.sliders.items()}
+
+    def set_values(self, values: dict, update: bool = True) -> ReachingOutput | None:
+        """Move several sliders at once, then run one update (as a release would)."""
+        _check_reaching_values(values)
+        self._hold = True
+        try:
+            for k, v in values.items():
+                self.sliders[k].value = v
+        finally:
+            self._hold = False
+        return self.update() if update else None
+
+    def reset(self) -> ReachingOutput | None:
+        """Every slider back to the base values, then one update."""
+        return self.set_values(self.base)
+
+    def _on_change(self, _change) -> None:
+        if not self._hold:
+            self.update()
+
+    def update(self) -> ReachingOutput:
+        """Re-simulate with the slider values and redraw in place."""
+        self.status.value = "<i>simulating…</i>"
+        out = reaching_update(self.values(), self.base_scenario)
+        self.last = out
+        if out.png:
+            self.image.value = out.png
+        color = "#006400" if out.ok else "#B22222"
+        self.status.value = (
+            f'<span style="color:{color}">{html.escape(out.message)}</span>'
+            f" <small>({out.elapsed:.2f} s)</small>"
+        )
+        return out
+
+
+def reaching_explorer(scenario: Scenario | None = None, run: bool = True) -> ReachingExplorer:
+    """Sliders for R, eps and Delta; on release, re-simulate the reaching phase.
+
+    Each release runs :func:`reaching_update`: the bound t_max of (26)-(27) for the new gains,
+    a closed-loop run of about 1.1 t_max (0.4 to 3 s), and the figure of ||s(t)|| against the
+    corrected envelope (28), t_max and the measured reaching time.
+
+    Parameters
+    ----------
+    scenario : Scenario, optional
+        The base (the sliders are factors on its R and Delta, and its eps); default
+        :func:`reaching_base`, the paper's with the object 5 cm off in x.
+    run : bool
+        Simulate and draw once at construction.
+
+    Returns
+    -------
+    ReachingExplorer
+        An ``ipywidgets.VBox``: display it (last line of a cell).
+    """
+    return ReachingExplorer(scenario, run=run)
+
+
+class ReachingGrid(w.VBox):
+    """Precomputed reaching runs on an R x eps grid; see :func:`reaching_grid`.
+
+    Attributes
+    ----------
+    R_selector, eps_selector : ipywidgets.SelectionSlider
+    stack : ipywidgets.Stack
+        One child per R scale, itself a ``Stack`` with one panel per eps.
+    links : list of ipywidgets.Link
+        Front-end links: R selector -> ``stack``, eps selector -> every inner stack.
+    outputs : list of list of ReachingOutput
+        ``outputs[i][j]`` for ``R_scale[i]``, ``eps[j]``.
+    """
+
+    def __init__(self, R_scale, eps, base: Scenario | None, Delta_scale: float):
+        grids = {}
+        for key, grid in (("R_scale", R_scale), ("eps", eps)):
+            try:
+                vals = [float(v) for v in grid]
+            except (TypeError, ValueError):
+                raise TypeError(f"{key} must be a sequence of real numbers, got {grid!r}") from None
+            if not vals:
+                raise ValueError(f"{key} must hold at least one value in (0, inf)")
+            grids[key] = [_validate.real(v, key, lo=0.0, lo_open=True, hi_open=True) for v in vals]
+        Delta_scale = _validate.real(Delta_scale, "Delta_scale", lo=0.0, lo_open=True, hi_open=True)
+        base = reaching_base(base)
+        self.outputs = [
+            [
+                reaching_update({"R_scale": r, "eps": e, "Delta_scale": Delta_scale}, base)
+                for e in grids["eps"]
+            ]
+            for r in grids["R_scale"]
+        ]
+        inner = [
+            w.Stack([_panel(o.message, o.ok, o.png, "760px") for o in row], selected_index=0)
+            for row in self.outputs
+        ]
+        self.stack = w.Stack(inner, selected_index=0)
+
+        def selector(key: str) -> w.SelectionSlider:
+            spec = REACHING_SLIDERS[key]
+            return w.SelectionSlider(
+                options=[(format(v, spec.fmt), v) for v in grids[key]],
+                index=0,
+                description=spec.label,
+                continuous_update=True,
+                style={"description_width": "11em"},
+                layout=w.Layout(width="32em"),
+            )
+
+        self.R_selector, self.eps_selector = selector("R_scale"), selector("eps")
+        self.links = [w.jslink((self.R_selector, "index"), (self.stack, "selected_index"))]
+        self.links += [w.jslink((self.eps_selector, "index"), (s, "selected_index")) for s in inner]
+        super().__init__([self.R_selector, self.eps_selector, self.stack])
+        self.add_class("dualarm-reaching-grid")
+
+
+def reaching_grid(
+    R_scale=(0.5, 1.0, 2.0),
+    eps=(0.1, 1.0, 10.0, 100.0),
+    base_scenario: Scenario | None = None,
+    Delta_scale: float = 1.0,
+) -> ReachingGrid:
+    """Reaching runs precomputed on an R x eps grid, switched by two sliders in the browser.
+
+    One :func:`reaching_update` per pair (``R_scale[i]``, ``eps[j]``); the two selection sliders
+    are linked to the panels in the front end (``jslink``), so they keep working in the static
+    HTML book, where no kernel can re-simulate.
+
+    Parameters
+    ----------
+    R_scale, eps : sequences of float in (0, inf)
+        The grid: factors on the base R, and values of epsilon.
+    base_scenario : Scenario, optional
+        Default :func:`reaching_base`.
+    Delta_scale : float in (0, inf)
+        Factor on the base Delta, the same for every panel.
+    """
+    return ReachingGrid(R_scale, eps, base_scenario, Delta_scale)
