@@ -71,7 +71,7 @@ __all__ = [
     "REACHING_SLIDERS",
     "ReachingOutput",
     "ReachingExplorer",
-    "ReachingGrid",
+    "ReachingStaticGrid",
     "reaching_base",
     "reaching_scenario",
     "reaching_horizon",
@@ -830,7 +830,7 @@ def reaching_explorer(scenario: Scenario | None = None, run: bool = True) -> Rea
     return ReachingExplorer(scenario, run=run)
 
 
-class ReachingGrid(w.VBox):
+class ReachingStaticGrid(w.VBox):
     """Precomputed reaching runs on an R x eps grid; see :func:`reaching_grid`.
 
     Attributes
@@ -892,7 +892,7 @@ def reaching_grid(
     eps=(0.1, 1.0, 10.0, 100.0),
     base_scenario: Scenario | None = None,
     Delta_scale: float = 1.0,
-) -> ReachingGrid:
+) -> ReachingStaticGrid:
     """Reaching runs precomputed on an R x eps grid, switched by two sliders in the browser.
 
     One :func:`reaching_update` per pair (``R_scale[i]``, ``eps[j]``); the two selection sliders
@@ -908,4 +908,4 @@ def reaching_grid(
     Delta_scale : float in (0, inf)
         Factor on the base Delta, the same for every panel.
     """
-    return ReachingGrid(R_scale, eps, base_scenario, Delta_scale)
+    return ReachingStaticGrid(R_scale, eps, base_scenario, Delta_scale)

@@ -1,0 +1,62 @@
+"""Browser test of the reaching chapter's built page (book/06_reaching_time.md), offline.
+
+The precomputed R x eps grid (:func:`dualarm.widgets.reaching_grid`) switches between its
+build-time runs in the browser, with no kernel: each of its two sliders moves one axis of the
+grid, and no request leaves 127.0.0.1. The page comes from the session's book build
+(``built_html`` and ``book_url`` in tests/conftest.py).
+"""
+
+from __future__ import annotations
+
+from urllib.parse import urlparse
+
+import pytest
+
+pytestmark = [pytest.mark.book, pytest.mark.browser]
+
+PAGE = "book/06_reaching_time.html"
+
+
+@pytest.fixture
+def page(browser, built_html, book_url):
+    assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    pg = ctx.new_page()
+    outside: list[str] = []
+
+    def route(r):
+        if urlparse(r.request.url).hostname not in ("127.0.0.1", None):
+            outside.append(r.request.url)
+            r.abort()
+        else:
+            r.continue_()
+
+    ctx.route("**/*", route)
+    pg.on("websocket", lambda ws: outside.append(ws.url))
+    pg.outside = outside  # type: ignore[attr-defined]
+    pg.goto(f"{book_url.rstrip('/')}/{PAGE}", wait_until="load")
+    yield pg
+    ctx.close()
+
+
+def _wait_text(page, grid, text: str) -> None:
+    page.wait_for_function(
+        "([el, t]) => el.innerText.includes(t)", arg=[grid.element_handle(), text], timeout=10_000
+    )
+
+
+def test_reaching_grid_switches_R_and_eps_without_kernel(page):
+    grid = page.locator(".dualarm-reaching-grid").first
+    grid.wait_for(state="visible", timeout=30_000)
+    _wait_text(page, grid, "λ_min(R) = 500, ε = 0.1,")  # the first panel: R x 0.5, eps 0.1
+    img = grid.locator("img.widget-image").filter(visible=True)
+    src0 = img.first.get_attribute("src")
+    r_handle, eps_handle = grid.locator(".noUi-handle").all()[:2]
+    eps_handle.focus()
+    page.keyboard.press("ArrowRight")  # eps 0.1 -> 1
+    _wait_text(page, grid, "λ_min(R) = 500, ε = 1,")
+    r_handle.focus()
+    page.keyboard.press("ArrowRight")  # R x 0.5 -> x 1: the inner stack keeps eps = 1
+    _wait_text(page, grid, "λ_min(R) = 1000, ε = 1,")
+    assert img.first.get_attribute("src") != src0
+    assert page.outside == []
