@@ -219,6 +219,20 @@ def test_ch8_precision():
     assert not check_ch8_precision(3.333, 30.0)
 
 
+def test_ch8_settling():
+    from math import log
+
+    from dualarm.exercises import check_ch8_settling
+
+    assert check_ch8_settling(0.05 + 4.6 / 15)  # the worked answer, 0.357 s
+    assert check_ch8_settling(0.357)
+    assert not check_ch8_settling(log(100) / 15)  # forgot t1
+    assert not check_ch8_settling(0.05 + log(10) / 15)  # 10 %
+    assert not check_ch8_settling(0.5)
+    assert not check_ch8_settling("later")
+    assert not check_ch8_settling(None).answered
+
+
 def test_ch9_margin():
     from types import SimpleNamespace
 

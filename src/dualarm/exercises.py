@@ -32,6 +32,7 @@ __all__ = [
     "check_ch5_kf_limit",
     "check_ch6_t_max_doubled_R",
     "check_ch8_precision",
+    "check_ch8_settling",
     "check_ch9_margin",
     "check_ch7_fn_error",
     "check_ch10_envelope",
@@ -90,7 +91,8 @@ def _fmt(v) -> str:
 def _compare_vector(a, expected, rtol: float, atol: float, names, hint: str) -> CheckResult:
     expected = np.asarray(expected, dtype=float)
     bad = [
-        i for i in range(expected.size)
+        i
+        for i in range(expected.size)
         if not isclose(a[i], expected[i], rel_tol=rtol, abs_tol=atol)
     ]
     if not bad:
@@ -102,6 +104,7 @@ def _compare_vector(a, expected, rtol: float, atol: float, names, hint: str) -> 
 # --------------------------------------------------------------------------------------------
 # Chapter 1: the problem
 # --------------------------------------------------------------------------------------------
+
 
 def _geometry():
     from dualarm.params import Geometry
@@ -130,18 +133,27 @@ def check_ch1_robot2_pose(answer) -> CheckResult:
         return a
     expected = robot2_pose_at_start()
     res = _compare_vector(
-        a, expected, 1e-3, 1e-3, ["x_e2", "y_e2", "theta_2"],
+        a,
+        expected,
+        1e-3,
+        1e-3,
+        ["x_e2", "y_e2", "theta_2"],
         "Robot 2's x axis points along -X from its base at X = +d2, so x_e2 = d2 - x, and the "
         "mirror also flips the sense of rotation: theta_2 = -theta.",
     )
     if res:
         return res
     if isclose(a[0], -expected[0], abs_tol=1e-3):
-        return CheckResult(False, "x_e2 is measured from robot 2's base along its own x axis, "
-                                  "which points along -X: x_e2 = d2 - x, a positive number here.")
+        return CheckResult(
+            False,
+            "x_e2 is measured from robot 2's base along its own x axis, "
+            "which points along -X: x_e2 = d2 - x, a positive number here.",
+        )
     if isclose(a[2], -expected[2], abs_tol=1e-3) and isclose(a[0], expected[0], abs_tol=1e-3):
-        return CheckResult(False, "theta_2 has the wrong sign: the mirrored frame turns the other "
-                                  "way, theta_2 = -theta.")
+        return CheckResult(
+            False,
+            "theta_2 has the wrong sign: the mirrored frame turns the other way, theta_2 = -theta.",
+        )
     return res
 
 
@@ -161,24 +173,35 @@ def check_ch1_peak_contact(magnitude, time) -> CheckResult:
         return t
     m_ok, t_ok = peak_contact_force()
     if isclose(abs(m), 25.0, rel_tol=1e-3):
-        return CheckResult(False, "25 N is the amplitude of the oscillation; the peak of |f_nd| "
-                                  "adds the 50 N offset.")
+        return CheckResult(
+            False,
+            "25 N is the amplitude of the oscillation; the peak of |f_nd| adds the 50 N offset.",
+        )
     if not isclose(abs(m), m_ok, rel_tol=1e-3):
-        return CheckResult(False, f"|f_nd| = |-50 - 25 sin(pi t / 2)| peaks at {m_ok:g} N, "
-                                  f"not {abs(m):g} N.")
+        return CheckResult(
+            False, f"|f_nd| = |-50 - 25 sin(pi t / 2)| peaks at {m_ok:g} N, not {abs(m):g} N."
+        )
     if isclose(t, 3.0, rel_tol=1e-3):
-        return CheckResult(False, "At t = 3 s, f_nd = -25 N: that is the smallest push, not the "
-                                  "largest.")
+        return CheckResult(
+            False, "At t = 3 s, f_nd = -25 N: that is the smallest push, not the largest."
+        )
     if not isclose(t, t_ok, rel_tol=1e-3):
-        return CheckResult(False, f"The peak |f_nd| = {m_ok:g} N is right, but sin(pi t / 2) = 1 "
-                                  f"first at t = {t_ok:g} s, not {t:g} s.")
-    return CheckResult(True, f"|f_nd| peaks at {m_ok:g} N at t = {t_ok:g} s (and every 4 s after): "
-                             "the object presses hardest into the disc there.")
+        return CheckResult(
+            False,
+            f"The peak |f_nd| = {m_ok:g} N is right, but sin(pi t / 2) = 1 "
+            f"first at t = {t_ok:g} s, not {t:g} s.",
+        )
+    return CheckResult(
+        True,
+        f"|f_nd| peaks at {m_ok:g} N at t = {t_ok:g} s (and every 4 s after): "
+        "the object presses hardest into the disc there.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
 # Chapter 2: one arm
 # --------------------------------------------------------------------------------------------
+
 
 def tool_arm_beta() -> np.ndarray:
     """beta_i of (35) for the paper's arm with the third link's mass doubled (m_i3 = 4 kg)."""
@@ -204,15 +227,25 @@ def check_ch2_beta(answer) -> CheckResult:
     from dualarm.params import ArmParams
 
     if np.allclose(a, np.asarray(ArmParams().beta), rtol=1e-3):
-        return CheckResult(False, "These are the paper's values for m_i3 = 2 kg: the tool changes "
-                                  "every entry of (35) that contains m_i3.")
-    return _compare_vector(a, expected, 1e-3, 1e-6, names,
-                           "m_i3 appears in every beta_ik of (35) except beta_i4's first term; "
-                           "remember m_i3 multiplies L_i1^2 + L_i2^2 in beta_i1.")
+        return CheckResult(
+            False,
+            "These are the paper's values for m_i3 = 2 kg: the tool changes "
+            "every entry of (35) that contains m_i3.",
+        )
+    return _compare_vector(
+        a,
+        expected,
+        1e-3,
+        1e-6,
+        names,
+        "m_i3 appears in every beta_ik of (35) except beta_i4's first term; "
+        "remember m_i3 multiplies L_i1^2 + L_i2^2 in beta_i1.",
+    )
 
 
-def check_ch2_inertia_bounds(k_lo, k_hi,
-                             expected: tuple[float, float] | None = None) -> CheckResult:
+def check_ch2_inertia_bounds(
+    k_lo, k_hi, expected: tuple[float, float] | None = None
+) -> CheckResult:
     """Exercise 2.2: the constants k_i' and k_i'' of Property 1 (kg m^2) over the whole joint space,
     for the arm of exercise 2.1 (the third link's mass doubled). Tolerance 1 % relative (a grid
     of about 20 points per angle is enough)."""
@@ -233,24 +266,31 @@ def check_ch2_inertia_bounds(k_lo, k_hi,
     ok_lo = isclose(lo, e_lo, rel_tol=1e-2)
     ok_hi = isclose(hi, e_hi, rel_tol=1e-2)
     if ok_lo and ok_hi:
-        return CheckResult(True, f"k_i' = {e_lo:.4g} and k_i'' = {e_hi:.4g} kg m^2: both at the "
-                                 "stretched arm q_i2 = q_i3 = 0, a spread of a factor "
-                                 f"{e_hi / e_lo:.0f}.")
+        return CheckResult(
+            True,
+            f"k_i' = {e_lo:.4g} and k_i'' = {e_hi:.4g} kg m^2: both at the "
+            "stretched arm q_i2 = q_i3 = 0, a spread of a factor "
+            f"{e_hi / e_lo:.0f}.",
+        )
     from dualarm.analysis import arm_inertia_bounds
     from dualarm.params import ArmParams
 
     arm = ArmParams()
     paper = arm_inertia_bounds(arm.beta, arm.lengths)
     if isclose(hi, paper.k_hi, rel_tol=1e-2):
-        return CheckResult(False, f"k_i'' = {hi:.4g} is the paper's arm; use beta_i of the arm "
-                                  "with the tool (exercise 2.1).")
+        return CheckResult(
+            False,
+            f"k_i'' = {hi:.4g} is the paper's arm; use beta_i of the arm "
+            "with the tool (exercise 2.1).",
+        )
     msg = []
     if not ok_lo:
         msg.append(f"k_i' = {lo:.4g} is off (is it the smallest eigenvalue over all q_i2, q_i3?)")
     if not ok_hi:
         msg.append(f"k_i'' = {hi:.4g} is off (is it the largest eigenvalue over all q_i2, q_i3?)")
-    return CheckResult(False, "; ".join(msg) + ". M_i depends on q_i2 and q_i3 only: "
-                                             "scan both over a full turn.")
+    return CheckResult(
+        False, "; ".join(msg) + ". M_i depends on q_i2 and q_i3 only: scan both over a full turn."
+    )
 
 
 def edge_parameters() -> set[int]:
@@ -278,8 +318,11 @@ def check_ch2_edge_parameters(answer) -> CheckResult:
         return CheckResult(False, "Use the paper's 1-based indices: beta_i1 ... beta_i6.")
     expected = edge_parameters()
     if got == expected:
-        return CheckResult(True, f"beta_ik for k in {sorted(expected)} sit exactly on the edge of "
-                                 "the box: (7) holds, but with no margin at all.")
+        return CheckResult(
+            True,
+            f"beta_ik for k in {sorted(expected)} sit exactly on the edge of "
+            "the box: (7) holds, but with no margin at all.",
+        )
     if got == {k - 1 for k in expected}:
         return CheckResult(False, "These look like 0-based indices; the paper counts from 1.")
     missing = sorted(expected - got)
@@ -289,13 +332,16 @@ def check_ch2_edge_parameters(answer) -> CheckResult:
         parts.append(f"missing {missing}")
     if extra:
         parts.append(f"{extra} {'is' if len(extra) == 1 else 'are'} strictly inside the box")
-    return CheckResult(False, "; ".join(parts) + ". Compare |beta_i - beta_hat_i| with "
-                                                 "delta_beta_i entry by entry.")
+    return CheckResult(
+        False,
+        "; ".join(parts) + ". Compare |beta_i - beta_hat_i| with delta_beta_i entry by entry.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
 # Chapter 3: the closed chain
 # --------------------------------------------------------------------------------------------
+
 
 def static_grasp_forces(f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -> tuple[np.ndarray, np.ndarray]:
     """F_1 and F_2 of (11) for the object at rest at the top of the circle (x = 0, phi = pi/2),
@@ -319,24 +365,41 @@ def check_ch3_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.
         return a
     alpha = _geometry().alpha
     if f_n != 0 and np.allclose(a, F1_ok - 2.0 * alpha * np.array([0.0, f_n, 0.0]), atol=1e-3):
-        return CheckResult(False, "The sign of the contact term: F_c = J_c^T f_n is the force "
-                                  "the object exerts on the disc, so the disc pushes back with "
-                                  "-F_c and the arms carry less than the weight when f_n < 0.")
-    res = _compare_vector(a, F1_ok, 1e-3, 1e-3, [f"F_1 {n}" for n in names],
-                          "Use (11) with p'' = 0 and no disturbance: F_1 = alpha (G_0 + F_c) + "
-                          "f_int, with F_c = J_c^T f_n and J_c = [0, 1, 0] at the top.")
+        return CheckResult(
+            False,
+            "The sign of the contact term: F_c = J_c^T f_n is the force "
+            "the object exerts on the disc, so the disc pushes back with "
+            "-F_c and the arms carry less than the weight when f_n < 0.",
+        )
+    res = _compare_vector(
+        a,
+        F1_ok,
+        1e-3,
+        1e-3,
+        [f"F_1 {n}" for n in names],
+        "Use (11) with p'' = 0 and no disturbance: F_1 = alpha (G_0 + F_c) + "
+        "f_int, with F_c = J_c^T f_n and J_c = [0, 1, 0] at the top.",
+    )
     if not res or F2 is None:
         return res
     b = _as_vector(F2, 3, "a list [f_x, f_y, m_z] for F_2 (N, N, N m)")
     if isinstance(b, CheckResult):
         return b
-    res2 = _compare_vector(b, F2_ok, 1e-3, 1e-3, [f"F_2 {n}" for n in names],
-                           "F_2 = (1 - alpha)(G_0 + F_c) - f_int: the internal force enters "
-                           "with the opposite sign.")
+    res2 = _compare_vector(
+        b,
+        F2_ok,
+        1e-3,
+        1e-3,
+        [f"F_2 {n}" for n in names],
+        "F_2 = (1 - alpha)(G_0 + F_c) - f_int: the internal force enters with the opposite sign.",
+    )
     if not res2:
         return res2
-    return CheckResult(True, f"F_1 = {_fmt(F1_ok)}, F_2 = {_fmt(F2_ok)}: they sum to the weight "
-                             "minus the disc's push, and (1 - alpha) F_1 - alpha F_2 = f_int.")
+    return CheckResult(
+        True,
+        f"F_1 = {_fmt(F1_ok)}, F_2 = {_fmt(F2_ok)}: they sum to the weight "
+        "minus the disc's push, and (1 - alpha) F_1 - alpha F_2 = f_int.",
+    )
 
 
 def check_ch3_dof(answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1) -> CheckResult:
@@ -350,21 +413,31 @@ def check_ch3_dof(answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1) -> 
         return CheckResult(False, f"Expected an integer, got {answer!r}.")
     expected = n1 + n2 - (n0 + m)
     if k == expected:
-        return CheckResult(True, f"k = {n1} + {n2} - ({n0} + {m}) = {expected}: "
-                                 f"{n0 - m} for the object on the surface and "
-                                 f"{expected - (n0 - m)} for the arms' self-motion.")
+        return CheckResult(
+            True,
+            f"k = {n1} + {n2} - ({n0} + {m}) = {expected}: "
+            f"{n0 - m} for the object on the surface and "
+            f"{expected - (n0 - m)} for the arms' self-motion.",
+        )
     if k == n1 + n2 - n0:
         return CheckResult(False, "That forgets the surface: the circle takes away m more.")
     if k == n0 - m:
-        return CheckResult(False, f"{n0 - m} is the object's freedom on the surface; redundant "
-                                  "arms add self-motion (n_i > n_0).")
-    return CheckResult(False, f"k = n1 + n2 - (n0 + m) with n1 = {n1}, n2 = {n2}, n0 = {n0}, "
-                              f"m = {m}; {answer!r} is not it.")
+        return CheckResult(
+            False,
+            f"{n0 - m} is the object's freedom on the surface; redundant "
+            "arms add self-motion (n_i > n_0).",
+        )
+    return CheckResult(
+        False,
+        f"k = n1 + n2 - (n0 + m) with n1 = {n1}, n2 = {n2}, n0 = {n0}, "
+        f"m = {m}; {answer!r} is not it.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
 # Chapter 4: coordinates that split force from motion
 # --------------------------------------------------------------------------------------------
+
 
 def check_ch4_condition_top(answer) -> CheckResult:
     """Exercise 4.1: cond(J_q) of (17) for the object at rest at the top of the circle (x = 0,
@@ -376,16 +449,24 @@ def check_ch4_condition_top(answer) -> CheckResult:
 
     expected = float(condition_along_circle([0.0]).jq[0])
     if c < 1.0:
-        return CheckResult(False, "A condition number is sigma_max / sigma_min >= 1; did you "
-                                  "divide the other way?")
+        return CheckResult(
+            False, "A condition number is sigma_max / sigma_min >= 1; did you divide the other way?"
+        )
     if isclose(c, expected**2, rel_tol=1e-2):
-        return CheckResult(False, "That is cond(J_q)^2 (the condition of J_q^T J_q); take the "
-                                  "singular values of J_q itself.")
+        return CheckResult(
+            False,
+            "That is cond(J_q)^2 (the condition of J_q^T J_q); take the "
+            "singular values of J_q itself.",
+        )
     if isclose(c, expected, rel_tol=1e-2):
-        return CheckResult(True, f"cond(J_q) = {expected:.3f} at the top: the best-conditioned "
-                                 "point of the path.")
-    return CheckResult(False, f"{c:.4g} is not it. Build q with manifold_state([0, 0], [0, 0], "
-                              "...) and take np.linalg.cond(transformation_jacobian(q, ...)).")
+        return CheckResult(
+            True, f"cond(J_q) = {expected:.3f} at the top: the best-conditioned point of the path."
+        )
+    return CheckResult(
+        False,
+        f"{c:.4g} is not it. Build q with manifold_state([0, 0], [0, 0], "
+        "...) and take np.linalg.cond(transformation_jacobian(q, ...)).",
+    )
 
 
 def check_ch4_singular_x(answer) -> CheckResult:
@@ -396,13 +477,19 @@ def check_ch4_singular_x(answer) -> CheckResult:
         return x
     d3 = _geometry().d3
     if isclose(abs(x), d3, abs_tol=1e-2):
-        return CheckResult(True, f"x = {x:+.2f} m = {'+' if x > 0 else '-'}d3: there the circle's "
-                                 "tangent is vertical, the object can move without changing x, "
-                                 "and x stops being a coordinate of the motion.")
+        return CheckResult(
+            True,
+            f"x = {x:+.2f} m = {'+' if x > 0 else '-'}d3: there the circle's "
+            "tangent is vertical, the object can move without changing x, "
+            "and x stops being a coordinate of the motion.",
+        )
     if abs(x) > d3:
         return CheckResult(False, f"|x| > d3 = {d3} m is off the circle.")
-    return CheckResult(False, f"At x = {x:+.3g} m the circle's tangent is not vertical, so a "
-                              "motion along it always changes x. Look where sin(phi) = 0.")
+    return CheckResult(
+        False,
+        f"At x = {x:+.3g} m the circle's tangent is not vertical, so a "
+        "motion along it always changes x. Look where sin(phi) = 0.",
+    )
 
 
 def check_ch4_property4_ratio(answer, expected: float | None = None) -> CheckResult:
@@ -418,20 +505,27 @@ def check_ch4_property4_ratio(answer, expected: float | None = None) -> CheckRes
         b = inertia_bounds(paper_scenario())
         expected = b.kq_hi / b.kq_hi_paper
     if isclose(r, 1.0 / expected, rel_tol=2e-2):
-        return CheckResult(False, "That is the inverse ratio: divide the largest eigenvalue by "
-                                  "the bound.")
+        return CheckResult(
+            False, "That is the inverse ratio: divide the largest eigenvalue by the bound."
+        )
     if isclose(r, expected, rel_tol=2e-2):
-        return CheckResult(True, f"lambda_max(M) is {expected:.2f} times the printed k_q'': the "
-                                 "object term alpha A_i^T M_0 A_i is missing from Property 4.")
-    return CheckResult(False, f"{r:.3g} is not it. Take the largest eigenvalue of the 6 x 6 M(q) "
-                              "of (13) over the path, and divide it by max(k_1'', k_2'') of the "
-                              "arms alone.")
-
+        return CheckResult(
+            True,
+            f"lambda_max(M) is {expected:.2f} times the printed k_q'': the "
+            "object term alpha A_i^T M_0 A_i is missing from Property 4.",
+        )
+    return CheckResult(
+        False,
+        f"{r:.3g} is not it. Take the largest eigenvalue of the 6 x 6 M(q) "
+        "of (13) over the path, and divide it by max(k_1'', k_2'') of the "
+        "arms alone.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
 # Part II: chapters 5, 6, 8 and 9
 # --------------------------------------------------------------------------------------------
+
 
 def _paper_start_config():
     from dualarm.bounds import path_configurations
@@ -454,15 +548,20 @@ def check_ch5_kf_limit(answer) -> CheckResult:
     expected = force_loop(sc, q).kf_limit
     lam_max = float(np.max(np.linalg.eigvals(force_loop(sc, q).S_hat).real))
     if isclose(k, expected, rel_tol=1e-2):
-        return CheckResult(True, f"k < {expected:.4f}: the paper's K_f = 0.02 uses "
-                                 f"{0.02 / expected:.0%} of it.")
+        return CheckResult(
+            True, f"k < {expected:.4f}: the paper's K_f = 0.02 uses {0.02 / expected:.0%} of it."
+        )
     if isclose(k, 1.0 / lam_max, rel_tol=1e-2):
-        return CheckResult(False, "That is 1 / lambda_max (a deadbeat fastest mode), not the "
-                                  "stability limit: |1 - k lambda| < 1 allows k lambda up to 2.")
+        return CheckResult(
+            False,
+            "That is 1 / lambda_max (a deadbeat fastest mode), not the "
+            "stability limit: |1 - k lambda| < 1 allows k lambda up to 2.",
+        )
     if isclose(k, lam_max / 2.0, rel_tol=1e-2):
         return CheckResult(False, "Inverted: the limit is 2 / lambda_max, not lambda_max / 2.")
-    return CheckResult(False, f"{k:.4g} is not it. Take the eigenvalues of "
-                              "force_loop(sc, q).S_hat.")
+    return CheckResult(
+        False, f"{k:.4g} is not it. Take the eigenvalues of force_loop(sc, q).S_hat."
+    )
 
 
 def check_ch6_t_max_doubled_R(answer) -> CheckResult:
@@ -481,15 +580,20 @@ def check_ch6_t_max_doubled_R(answer) -> CheckResult:
     gains = replace(sc.gains, R=np.asarray(sc.gains.R) * 2)
     doubled = reaching_time_bound(replace(sc, gains=gains))
     if isclose(t, doubled.t_max, rel_tol=1e-2):
-        return CheckResult(True, f"t_max = {doubled.t_max:.4f} s (from {base.t_max:.4f} s): "
-                                 "c3 doubles, c4 and V0 do not change.")
+        return CheckResult(
+            True,
+            f"t_max = {doubled.t_max:.4f} s (from {base.t_max:.4f} s): "
+            "c3 doubles, c4 and V0 do not change.",
+        )
     if isclose(t, base.t_max, rel_tol=1e-2):
-        return CheckResult(False, "That is t_max for the paper's R: c3 = 2 lambda_min(R) / k_r'' "
-                                  "doubles with R.")
+        return CheckResult(
+            False, "That is t_max for the paper's R: c3 = 2 lambda_min(R) / k_r'' doubles with R."
+        )
     if isclose(t, base.t_max / 2.0, rel_tol=1e-2):
         return CheckResult(False, "Not exactly half: c3 also appears inside the logarithm.")
-    return CheckResult(False, f"{t:.4g} s is not it. Use t_max = (2/c3) ln(1 + (c3/c4) sqrt(V0)) "
-                              "with c3 doubled.")
+    return CheckResult(
+        False, f"{t:.4g} s is not it. Use t_max = (2/c3) ln(1 + (c3/c4) sqrt(V0)) with c3 doubled."
+    )
 
 
 def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
@@ -509,12 +613,39 @@ def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
     if isclose(p, expected_p / 1e3, rel_tol=1e-2):
         return CheckResult(False, "That is in metres: the question asks for millimetres.")
     if not isclose(p, expected_p, rel_tol=1e-2):
-        return CheckResult(False, f"{p:.4g} mm is not Delta_x / K_p,x (Delta_x = 0.05, "
-                                  "K_p,x = 15 1/s).")
+        return CheckResult(
+            False, f"{p:.4g} mm is not Delta_x / K_p,x (Delta_x = 0.05, K_p,x = 15 1/s)."
+        )
     if not isclose(k, expected_k, rel_tol=1e-2):
-        return CheckResult(False, f"The precision is right; K_p,x = {k:.4g} 1/s is not: solve "
-                                  "Delta_x / K_p,x = 1 mm.")
+        return CheckResult(
+            False,
+            f"The precision is right; K_p,x = {k:.4g} 1/s is not: solve Delta_x / K_p,x = 1 mm.",
+        )
     return CheckResult(True, f"{expected_p:.2f} mm, and K_p,x = {expected_k:.0f} 1/s for 1 mm.")
+
+
+def check_ch8_settling(answer, t1: float = 0.05) -> CheckResult:
+    """Exercise 8.2: the time (s) after which the initial error's term e^{-K_p,x (t - t1)} of the
+    precision bound has decayed below 1 %, when the layer is reached at ``t1`` (s), for the
+    paper's K_p,x: t = t1 + ln(100) / K_p,x. Tolerance 1 % relative."""
+    t = _as_float(answer, "a number: the time in s")
+    if isinstance(t, CheckResult):
+        return t
+    from math import log
+
+    from dualarm.scenario import Gains
+
+    kp = float(Gains().Kp_vector[0])
+    expected = t1 + log(100.0) / kp
+    if isclose(t, expected, rel_tol=1e-2):
+        return CheckResult(True, f"t = {t1:g} + ln(100)/{kp:g} = {expected:.3f} s.")
+    if isclose(t, log(100.0) / kp, rel_tol=1e-2):
+        return CheckResult(False, f"That is the time after t1: the clock starts at t1 = {t1:g} s.")
+    if isclose(t, t1 + log(10.0) / kp, rel_tol=1e-2):
+        return CheckResult(False, "That is 10 %: 1 % needs K_p (t - t1) > ln 100.")
+    return CheckResult(
+        False, f"{t:.4g} s is not it: solve exp(-K_p,x (t - t1)) = 0.01 with K_p,x = {kp:g} 1/s."
+    )
 
 
 def check_ch9_margin(answer, mc) -> CheckResult:
@@ -525,11 +656,15 @@ def check_ch9_margin(answer, mc) -> CheckResult:
         return m
     expected = 1.0 - mc.worst_ratio
     if isclose(m, expected, abs_tol=1e-3):
-        return CheckResult(True, f"margin {expected:.3f}: the worst plant uses "
-                                 f"{mc.worst_ratio:.1%} of the guaranteed precision.")
+        return CheckResult(
+            True,
+            f"margin {expected:.3f}: the worst plant uses "
+            f"{mc.worst_ratio:.1%} of the guaranteed precision.",
+        )
     if isclose(m, mc.worst_ratio, abs_tol=1e-3):
-        return CheckResult(False, "That is the used fraction (the worst ratio); the margin is what "
-                                  "is left of 1.")
+        return CheckResult(
+            False, "That is the used fraction (the worst ratio); the margin is what is left of 1."
+        )
     return CheckResult(False, f"{m:.4g} is not it: use mc.worst_ratio.")
 
 
@@ -545,8 +680,10 @@ def check_ch7_fn_error(answer, result) -> CheckResult:
     if isclose(e, expected, rel_tol=1e-3):
         return CheckResult(True, f"{expected:.3f} N, {expected / 50:.1%} of the smallest |f_nd|.")
     if isclose(e, whole, rel_tol=1e-3):
-        return CheckResult(False, "That includes the start-up transient of the sampled force loop; "
-                                  "take t >= 1 s only.")
+        return CheckResult(
+            False,
+            "That includes the start-up transient of the sampled force loop; take t >= 1 s only.",
+        )
     return CheckResult(False, f"{e:.4g} N is not it: use result.e_f[:, 3] on result.t >= 1.")
 
 
@@ -569,7 +706,13 @@ def check_ch10_envelope(printed, corrected) -> CheckResult:
     if isclose(a, ec, rel_tol=1e-3) and isclose(b, ep, rel_tol=1e-3):
         return CheckResult(False, "Swapped: the printed (28) uses k_r'' (the larger eigenvalue).")
     if isclose(a, ep, rel_tol=1e-3) and isclose(b, ec, rel_tol=1e-3):
-        return CheckResult(True, f"{ep:.3f} < ||s(0)|| = {np.linalg.norm(rb.s0):.3f} < {ec:.3f}: "
-                                 "only the corrected envelope bounds ||s|| at t = 0.")
-    return CheckResult(False, "Not both right: evaluate reaching_envelope(0.0, bound, printed=...) "
-                              "for the 5 cm initial error.")
+        return CheckResult(
+            True,
+            f"{ep:.3f} < ||s(0)|| = {np.linalg.norm(rb.s0):.3f} < {ec:.3f}: "
+            "only the corrected envelope bounds ||s|| at t = 0.",
+        )
+    return CheckResult(
+        False,
+        "Not both right: evaluate reaching_envelope(0.0, bound, printed=...) "
+        "for the 5 cm initial error.",
+    )
