@@ -57,8 +57,10 @@ def test_every_axis_is_labelled_with_a_unit(data):
             if ax.get_label() == "<colorbar>":
                 assert _has_unit(ax.get_ylabel()), "colorbar without a unit"
                 continue
-            for label, shared in ((ax.get_xlabel(), ax.get_shared_x_axes()),
-                                  (ax.get_ylabel(), ax.get_shared_y_axes())):
+            for label, shared in (
+                (ax.get_xlabel(), ax.get_shared_x_axes()),
+                (ax.get_ylabel(), ax.get_shared_y_axes()),
+            ):
                 categorical = "Category" in type(ax.xaxis.get_converter()).__name__
                 if label:
                     if not (categorical and label == ax.get_xlabel()):

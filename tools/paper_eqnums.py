@@ -44,8 +44,12 @@ class PaperMathDomain(MathDomain):
     def note_equation(self, docname: str, labelid: str, location: Any = None) -> None:
         if labelid in self.equations:
             other = self.equations[labelid][0]
-            logger.warning(__("duplicate label of equation %s, other instance in %s"),
-                           labelid, other, location=location)
+            logger.warning(
+                __("duplicate label of equation %s, other instance in %s"),
+                labelid,
+                other,
+                location=location,
+            )
         m = PAPER_LABEL.match(labelid)
         if m:
             number: int | str = int(m.group(1))

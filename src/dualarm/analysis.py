@@ -51,6 +51,7 @@ __all__ = [
 # Property 1 for one arm
 # --------------------------------------------------------------------------------------------
 
+
 @dataclass(frozen=True)
 class ArmInertiaBounds:
     """Extreme eigenvalues of one arm's M_i(q) (34) over its whole joint space (Property 1).
@@ -113,15 +114,21 @@ def arm_inertia_bounds(beta_i, Li, n: int = 181) -> ArmInertiaBounds:
     ia = np.unravel_index(np.argmin(lam_min), lam_min.shape)
     ib = np.unravel_index(np.argmax(lam_max), lam_max.shape)
     return ArmInertiaBounds(
-        k_lo=float(lam_min[ia]), k_hi=float(lam_max[ib]),
-        q_lo=np.array([grid[ia[0]], grid[ia[1]]]), q_hi=np.array([grid[ib[0]], grid[ib[1]]]),
-        q2=grid, q3=grid, lam_min=lam_min, lam_max=lam_max,
+        k_lo=float(lam_min[ia]),
+        k_hi=float(lam_max[ib]),
+        q_lo=np.array([grid[ia[0]], grid[ia[1]]]),
+        q_hi=np.array([grid[ib[0]], grid[ib[1]]]),
+        q2=grid,
+        q3=grid,
+        lam_min=lam_min,
+        lam_max=lam_max,
     )
 
 
 # --------------------------------------------------------------------------------------------
 # Properties 2, 5, 8: skew symmetry
 # --------------------------------------------------------------------------------------------
+
 
 def directional_rate(fun, q, qd, h: float = 1e-6) -> np.ndarray:
     """d/dt fun(q(t)) = sum_j (d fun / d q_j) qd_j, by a central difference along ``qd``.
@@ -166,6 +173,7 @@ def skew_defect(inertia, C, q, qd, h: float = 1e-6) -> tuple[np.ndarray, float]:
 # --------------------------------------------------------------------------------------------
 # The desired path in joint space
 # --------------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class PathStates:
@@ -233,6 +241,7 @@ def path_states(scenario=None, t=None) -> PathStates:
 # Spectra along the path: M_i (34), M (13), H (19), J_q (17)
 # --------------------------------------------------------------------------------------------
 
+
 @dataclass(frozen=True)
 class PathSpectra:
     """Eigenvalues and singular values along a sampled path.
@@ -292,8 +301,13 @@ def path_spectra(states: PathStates, system=None) -> PathSpectra:
         q, qd = states.q[k], states.qd[k]
         factors[k] = [np.linalg.cond(a) for a in jq_factors(q, lengths, geom)]
         for i in range(2):
-            Mi, _, _ = arm_dynamics_kernel(q[3 * i:3 * i + 3], qd[3 * i:3 * i + 3],
-                                           beta[2 + 6 * i:8 + 6 * i], lengths[i], geom[4])
+            Mi, _, _ = arm_dynamics_kernel(
+                q[3 * i : 3 * i + 3],
+                qd[3 * i : 3 * i + 3],
+                beta[2 + 6 * i : 8 + 6 * i],
+                lengths[i],
+                geom[4],
+            )
             lam = np.linalg.eigvalsh(Mi)
             arm[k, i] = lam[0], lam[-1]
         M, _, _ = chain_dynamics(q, qd, beta, lengths, geom)
@@ -330,6 +344,7 @@ def jq_factors(q, lengths, geom) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 # --------------------------------------------------------------------------------------------
 # The condition of J_q around the circle
 # --------------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class CircleConditions:
@@ -376,8 +391,9 @@ def condition_along_circle(x, system=None) -> CircleConditions:
         if abs(xk) >= d3:
             continue
         try:
-            q, _ = manifold_state(np.array([xk, -np.arcsin(xk / d3)]), np.zeros(2),
-                                  sysm.lengths, sysm.geom)
+            q, _ = manifold_state(
+                np.array([xk, -np.arcsin(xk / d3)]), np.zeros(2), sysm.lengths, sysm.geom
+            )
         except ValueError:
             continue
         out[0, k] = np.linalg.cond(transformation_jacobian(q, sysm.lengths, sysm.geom))
@@ -388,6 +404,7 @@ def condition_along_circle(x, system=None) -> CircleConditions:
 # --------------------------------------------------------------------------------------------
 # The joint-space model (12) against the three-body model
 # --------------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class ThreeBodyComparison:
@@ -415,8 +432,9 @@ class ThreeBodyComparison:
     f_error: np.ndarray
 
 
-def compare_with_threebody(states: PathStates, scenario=None, noise: float = 20.0,
-                           seed: int = 0) -> ThreeBodyComparison:
+def compare_with_threebody(
+    states: PathStates, scenario=None, noise: float = 20.0, seed: int = 0
+) -> ThreeBodyComparison:
     """Solve the joint-space model (12) and the three-body model at each state of a path.
 
     The torque at each sample is the static torque that would hold the desired force,
@@ -442,19 +460,20 @@ def compare_with_threebody(states: PathStates, scenario=None, noise: float = 20.
         _, _, G = chain_dynamics(q, qd, beta, lengths, geom)
         fd = desired_force(float(states.t[k]), sc.trajectory.vector)
         tau[k] = G + constraint_jacobian(q, lengths, geom).T @ fd + noise * rng.normal(size=6)
-        qdd, f_chain[k] = constrained_accelerations(q, qd, tau[k], np.zeros(6), beta, lengths,
-                                                    geom)
+        qdd, f_chain[k] = constrained_accelerations(q, qd, tau[k], np.zeros(6), beta, lengths, geom)
         sol = threebody_solve(q, qd, tau[k], beta, lengths, geom)
         f_three[k] = sol.f
         qdd_err[k] = np.linalg.norm(qdd - sol.qdd) / np.linalg.norm(sol.qdd)
     f_err = np.linalg.norm(f_chain - f_three, axis=1) / np.linalg.norm(f_three, axis=1)
-    return ThreeBodyComparison(t=states.t, tau=tau, f_chain=f_chain, f_three=f_three,
-                               qdd_error=qdd_err, f_error=f_err)
+    return ThreeBodyComparison(
+        t=states.t, tau=tau, f_chain=f_chain, f_three=f_three, qdd_error=qdd_err, f_error=f_err
+    )
 
 
 # --------------------------------------------------------------------------------------------
 # Section IV in numbers
 # --------------------------------------------------------------------------------------------
+
 
 def _v(values, fmt: str = "g") -> str:
     return "[" + ", ".join(format(float(v), fmt) for v in np.ravel(values)) + "]"
@@ -467,8 +486,13 @@ def scenario_table(scenario=None) -> str:
     actually uses (change the scenario and the table follows).
     """
     sc = _scenario(scenario)
-    sysm, unc, dist, gains, traj = (sc.system, sc.uncertainty, sc.disturbances, sc.gains,
-                                    sc.trajectory)
+    sysm, unc, dist, gains, traj = (
+        sc.system,
+        sc.uncertainty,
+        sc.disturbances,
+        sc.gains,
+        sc.trajectory,
+    )
     links = sysm.arm1.links
     geo = sysm.geometry
     w_x, w_f = traj.x_omega / np.pi, traj.fn_omega / np.pi
@@ -483,22 +507,46 @@ def scenario_table(scenario=None) -> str:
         ("radius of the circle (37)", "$d_3$", f"{geo.d3:g}", "m"),
         ("load sharing (10)", r"$\alpha$", f"{geo.alpha:g}", "-"),
         ("gravity, along $-Y$", "$g$", f"{geo.g:g}", "m/s²"),
-        ("robot disturbance", r"$\tilde f_i(t)$",
-         f"{_v(dist.arm_amplitude)} sin({dist.omega / np.pi:g}π t)", "N, N, N m"),
-        ("object disturbance", r"$\tilde f_0(t)$",
-         f"{_v(dist.object_amplitude)} sin({dist.omega / np.pi:g}π t)", "N, N, N m"),
-        ("estimates", r"$\hat\beta_i$; $\hat\beta_0$",
-         f"{_v(unc.beta_hat_arm)}; {_v(unc.beta_hat_object)}", "as $\\beta$"),
-        ("parameter error bounds (7)", r"$\delta\beta_i$; $\delta\beta_0$",
-         f"{_v(unc.delta_beta_arm)}; {_v(unc.delta_beta_object)}", "as $\\beta$"),
-        ("disturbance bounds (7)", r"$\delta\tilde f_i$; $\delta\tilde f_0$",
-         f"{_v(unc.delta_f_arm)}; {_v(unc.delta_f_object)}", "N, N, N m"),
+        (
+            "robot disturbance",
+            r"$\tilde f_i(t)$",
+            f"{_v(dist.arm_amplitude)} sin({dist.omega / np.pi:g}π t)",
+            "N, N, N m",
+        ),
+        (
+            "object disturbance",
+            r"$\tilde f_0(t)$",
+            f"{_v(dist.object_amplitude)} sin({dist.omega / np.pi:g}π t)",
+            "N, N, N m",
+        ),
+        (
+            "estimates",
+            r"$\hat\beta_i$; $\hat\beta_0$",
+            f"{_v(unc.beta_hat_arm)}; {_v(unc.beta_hat_object)}",
+            "as $\\beta$",
+        ),
+        (
+            "parameter error bounds (7)",
+            r"$\delta\beta_i$; $\delta\beta_0$",
+            f"{_v(unc.delta_beta_arm)}; {_v(unc.delta_beta_object)}",
+            "as $\\beta$",
+        ),
+        (
+            "disturbance bounds (7)",
+            r"$\delta\tilde f_i$; $\delta\tilde f_0$",
+            f"{_v(unc.delta_f_arm)}; {_v(unc.delta_f_object)}",
+            "N, N, N m",
+        ),
         ("desired position (38)", "$x_d(t)$", f"{-traj.x_amp:g} cos({w_x:g}π t)", "m"),
         ("desired orientation (38)", r"$\theta_d(t)$", r"$-\arcsin(x_d / d_3)$", "rad"),
         ("desired internal force (38)", r"$f_{int,d}$", "[0, 0, 0]", "N, N, N m"),
-        ("desired contact force (38)", "$f_{nd}(t)$",
-         f"{traj.fn_mean:g} {'-' if traj.fn_amp < 0 else '+'} {abs(traj.fn_amp):g} "
-         f"sin({w_f:g}π t)", "N"),
+        (
+            "desired contact force (38)",
+            "$f_{nd}(t)$",
+            f"{traj.fn_mean:g} {'-' if traj.fn_amp < 0 else '+'} {abs(traj.fn_amp):g} "
+            f"sin({w_f:g}π t)",
+            "N",
+        ),
         ("force weights (22)", "$K_f$", f"diag{_v(gains.Kf_vector)}", "1/kg"),
         ("position gains (22)", "$K_p$", f"diag{_v(gains.Kp_vector)}", "1/s"),
         ("reaching gain (24)", "$R$", f"diag{_v(np.diag(gains.R_matrix))}", "mixed"),

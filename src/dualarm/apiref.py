@@ -14,9 +14,31 @@ __all__ = ["MODULES", "public_names", "documented", "api_markdown", "label"]
 
 #: The modules of the reference, in the order of the paper.
 MODULES = (
-    "params", "arm", "closed_chain", "reduced", "plant", "symbolic", "threebody", "scenario",
-    "vsc", "simulate", "bounds", "forceloop", "chattering", "montecarlo", "analysis", "exercises",
-    "plots", "modelplots", "drawing", "diagrams", "style", "widgets", "scene3d", "eqmap", "apiref",
+    "params",
+    "arm",
+    "closed_chain",
+    "reduced",
+    "plant",
+    "symbolic",
+    "threebody",
+    "scenario",
+    "vsc",
+    "simulate",
+    "bounds",
+    "forceloop",
+    "chattering",
+    "montecarlo",
+    "analysis",
+    "exercises",
+    "plots",
+    "modelplots",
+    "drawing",
+    "diagrams",
+    "style",
+    "widgets",
+    "scene3d",
+    "eqmap",
+    "apiref",
 )
 
 
@@ -31,8 +53,13 @@ def public_names(module: str) -> list[str]:
     mod = importlib.import_module(f"dualarm.{module}")
     names = getattr(mod, "__all__", None)
     if names is None:
-        names = [n for n, v in vars(mod).items() if not n.startswith("_") and callable(v)
-                 and getattr(v, "__module__", "") == mod.__name__]
+        names = [
+            n
+            for n, v in vars(mod).items()
+            if not n.startswith("_")
+            and callable(v)
+            and getattr(v, "__module__", "") == mod.__name__
+        ]
     return list(names)
 
 
@@ -66,6 +93,8 @@ def api_markdown(modules=MODULES) -> str:
                 continue
             doc = inspect.getdoc(getattr(obj, "py_func", obj)) or "(no docstring)"
             kind = "class" if inspect.isclass(obj) else "def"
-            out.append(f"({label(name, attr)})=\n### `{attr}`\n\n```text\n{kind} {attr}"
-                       f"{_signature(obj)}\n\n{doc}\n```\n")
+            out.append(
+                f"({label(name, attr)})=\n### `{attr}`\n\n```text\n{kind} {attr}"
+                f"{_signature(obj)}\n\n{doc}\n```\n"
+            )
     return "\n".join(out)

@@ -68,6 +68,11 @@ def chattering_report(result: SimResult, t_from: float = 1.0) -> ChatteringRepor
     flips = (np.diff(np.sign(s), axis=0) != 0).sum(axis=0) / duration
     sat = result.scenario.gains.switching == "sat"
     prec = guaranteed_precision(result) if sat else np.full(2, np.nan)
-    return ChatteringReport(total_variation=tv, roughness=rough, switching_rate=flips,
-                            max_error=np.abs(result.e_p[m]).max(axis=0), precision=prec,
-                            t_from=float(t_from))
+    return ChatteringReport(
+        total_variation=tv,
+        roughness=rough,
+        switching_rate=flips,
+        max_error=np.abs(result.e_p[m]).max(axis=0),
+        precision=prec,
+        t_from=float(t_from),
+    )

@@ -28,7 +28,7 @@ from dualarm.params import ArmParams
 
 __all__ = ["draw_arm", "drawn_points"]
 
-_FRAME = 0.22       # length of the frame arrows [m]
+_FRAME = 0.22  # length of the frame arrows [m]
 _ARC = (0.4, 0.26, 0.2, 0.3)  # arc radii of q_i1, q_i2, q_i3, theta_ei [m]
 
 
@@ -50,34 +50,67 @@ def _page_angle(a: float, i: int) -> float:
 
 def _arrow(ax: Axes, origin, angle: float, text: str, color: str, length: float = _FRAME):
     d = length * np.array([np.cos(angle), np.sin(angle)])
-    ax.annotate("", xy=origin + d, xytext=origin,
-                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.4, "shrinkA": 0,
-                            "shrinkB": 0}, zorder=6)
-    ax.text(*(origin + 1.22 * d), text, color=color, ha="center", va="center", fontsize=11,
-            zorder=6)
+    ax.annotate(
+        "",
+        xy=origin + d,
+        xytext=origin,
+        arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.4, "shrinkA": 0, "shrinkB": 0},
+        zorder=6,
+    )
+    ax.text(
+        *(origin + 1.22 * d), text, color=color, ha="center", va="center", fontsize=11, zorder=6
+    )
 
 
-def _angle_arc(ax: Axes, centre, start: float, sweep: float, radius: float, text: str,
-               color: str) -> None:
+def _angle_arc(
+    ax: Axes, centre, start: float, sweep: float, radius: float, text: str, color: str
+) -> None:
     """An arc from page angle ``start`` turning by ``sweep`` (rad), with an arrowhead and label."""
     lo, hi = (start, start + sweep) if sweep >= 0 else (start + sweep, start)
-    ax.add_patch(patches.Arc(centre, 2 * radius, 2 * radius, theta1=np.degrees(lo),
-                             theta2=np.degrees(hi), color=color, lw=1.4, zorder=5))
+    ax.add_patch(
+        patches.Arc(
+            centre,
+            2 * radius,
+            2 * radius,
+            theta1=np.degrees(lo),
+            theta2=np.degrees(hi),
+            color=color,
+            lw=1.4,
+            zorder=5,
+        )
+    )
     end = start + sweep
     back = end - 0.12 * np.sign(sweep)
     p_end = centre + radius * np.array([np.cos(end), np.sin(end)])
     p_back = centre + radius * np.array([np.cos(back), np.sin(back)])
-    ax.annotate("", xy=p_end, xytext=p_back,
-                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "shrinkA": 0,
-                            "shrinkB": 0}, zorder=5)
+    ax.annotate(
+        "",
+        xy=p_end,
+        xytext=p_back,
+        arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "shrinkA": 0, "shrinkB": 0},
+        zorder=5,
+    )
     mid = start + 0.5 * sweep
-    ax.text(*(centre + (radius + 0.1) * np.array([np.cos(mid), np.sin(mid)])), text,
-            color=color, ha="center", va="center", fontsize=10, zorder=7,
-            bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5, "alpha": 0.85})
+    ax.text(
+        *(centre + (radius + 0.1) * np.array([np.cos(mid), np.sin(mid)])),
+        text,
+        color=color,
+        ha="center",
+        va="center",
+        fontsize=10,
+        zorder=7,
+        bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5, "alpha": 0.85},
+    )
 
 
-def draw_arm(qi, i: int = 1, arm: ArmParams | None = None, ax: Axes | None = None, *,
-             title: str | None = None) -> Figure:
+def draw_arm(
+    qi,
+    i: int = 1,
+    arm: ArmParams | None = None,
+    ax: Axes | None = None,
+    *,
+    title: str | None = None,
+) -> Figure:
     """Draw robot ``i`` at joint angles ``qi`` with its frames, angles, lengths and centres of mass.
 
     Parameters
@@ -118,42 +151,88 @@ def draw_arm(qi, i: int = 1, arm: ArmParams | None = None, ax: Axes | None = Non
         _arrow(ax, pts[0], np.pi / 2, f"$y_{i}$", color)
         if i == 2:
             _arrow(ax, pts[0] + np.array([0.0, -0.12]), 0.0, "$X$", style.ROLE["world"], 0.2)
-        ax.add_patch(patches.Polygon([(-0.06, 0.0), (0.06, 0.0), (0.09, -0.07), (-0.09, -0.07)],
-                                     closed=True, facecolor=color, alpha=0.35, zorder=2))
+        ax.add_patch(
+            patches.Polygon(
+                [(-0.06, 0.0), (0.06, 0.0), (0.09, -0.07), (-0.09, -0.07)],
+                closed=True,
+                facecolor=color,
+                alpha=0.35,
+                zorder=2,
+            )
+        )
         # links, joints, centres of mass, lengths
         ax.plot(pts[:, 0], pts[:, 1], color=color, lw=5, solid_capstyle="round", zorder=3)
-        ax.scatter(pts[:3, 0], pts[:3, 1], s=46, facecolor="white", edgecolor=color,
-                   linewidth=1.8, zorder=4)
+        ax.scatter(
+            pts[:3, 0],
+            pts[:3, 1],
+            s=46,
+            facecolor="white",
+            edgecolor=color,
+            linewidth=1.8,
+            zorder=4,
+        )
         for j in range(3):
             u = np.array([np.cos(page[j]), np.sin(page[j])])
             n = np.array([-u[1], u[0]])
             com = pts[j] + lc[j] * u
             ax.plot(*com, marker="o", ms=7, mfc="black", mec="white", zorder=5)
-            ax.text(*(0.5 * (pts[j] + pts[j + 1]) + 0.11 * n), f"$L_{{{i}{j + 1}}}$",
-                    ha="center", va="center", fontsize=10, color=color, zorder=7)
-            ax.text(*(com - 0.1 * n), f"$l_{{{i}c{j + 1}}}$", ha="center", va="center",
-                    fontsize=9, color="black", zorder=7)
+            ax.text(
+                *(0.5 * (pts[j] + pts[j + 1]) + 0.11 * n),
+                f"$L_{{{i}{j + 1}}}$",
+                ha="center",
+                va="center",
+                fontsize=10,
+                color=color,
+                zorder=7,
+            )
+            ax.text(
+                *(com - 0.1 * n),
+                f"$l_{{{i}c{j + 1}}}$",
+                ha="center",
+                va="center",
+                fontsize=9,
+                color="black",
+                zorder=7,
+            )
         # relative joint angles, each from the previous link's direction (dashed extension)
         refs = [_page_angle(0.0, i), page[0], page[1]]
         for j in range(3):
             r0 = refs[j]
             ext = pts[j] + 0.3 * np.array([np.cos(r0), np.sin(r0)])
-            ax.plot([pts[j, 0], ext[0]], [pts[j, 1], ext[1]], ls=":", lw=1.2,
-                    color=style.ROLE["world"], zorder=2)
+            ax.plot(
+                [pts[j, 0], ext[0]],
+                [pts[j, 1], ext[1]],
+                ls=":",
+                lw=1.2,
+                color=style.ROLE["world"],
+                zorder=2,
+            )
             sweep = qi[j] if i == 1 else -qi[j]
-            _angle_arc(ax, pts[j], r0, sweep, _ARC[j], f"$q_{{{i}{j + 1}}}$",
-                       style.ROLE["world"])
+            _angle_arc(ax, pts[j], r0, sweep, _ARC[j], f"$q_{{{i}{j + 1}}}$", style.ROLE["world"])
         # end-effector frame and theta_ei
         tip = pts[3]
         _arrow(ax, tip, page[2], f"$x_{{e{i}}}$", "black", 0.22)
-        _arrow(ax, tip, page[2] + (np.pi / 2 if i == 1 else -np.pi / 2), f"$y_{{e{i}}}$",
-               "black", 0.22)
+        _arrow(
+            ax, tip, page[2] + (np.pi / 2 if i == 1 else -np.pi / 2), f"$y_{{e{i}}}$", "black", 0.22
+        )
         ref = _page_angle(0.0, i)
-        ax.plot([tip[0], tip[0] + 0.3 * np.cos(ref)], [tip[1], tip[1]], ls=":", lw=1.2,
-                color=style.ROLE["world"])
+        ax.plot(
+            [tip[0], tip[0] + 0.3 * np.cos(ref)],
+            [tip[1], tip[1]],
+            ls=":",
+            lw=1.2,
+            color=style.ROLE["world"],
+        )
         th = own[2] if i == 1 else -own[2]
-        _angle_arc(ax, tip, ref, float(np.angle(np.exp(1j * th))), _ARC[3],
-                   f"$\\theta_{{e{i}}}$", style.ROLE["highlight"])
+        _angle_arc(
+            ax,
+            tip,
+            ref,
+            float(np.angle(np.exp(1j * th))),
+            _ARC[3],
+            f"$\\theta_{{e{i}}}$",
+            style.ROLE["highlight"],
+        )
         ax.set_aspect("equal")
         lo, hi = pts.min(axis=0) - 0.45, pts.max(axis=0) + 0.45
         ax.set_xlim(lo[0], hi[0])

@@ -29,6 +29,8 @@ def _e(number, what, functions, tests):
     return Entry(number, what, tuple(functions.split()), tuple(tests.split()))
 
 
+# One entry per equation, kept as a table (not reformatted).
+# fmt: off
 EQUATIONS: tuple[Entry, ...] = (
     _e("1", "dynamics of robot i with the grasp wrench",
        "arm.arm_dynamics threebody.threebody_system",
@@ -117,6 +119,7 @@ EQUATIONS: tuple[Entry, ...] = (
     _e("38", "desired motion and forces", "scenario.desired_motion scenario.desired_force",
        "test_scenario.py::test_desired_trajectory_derivatives_and_tangent_angle"),
 )
+# fmt: on
 
 
 def resolve(path: str):
@@ -132,9 +135,7 @@ def as_markdown() -> str:
 
     rows = ["| Eq. | What | Implemented by | Checked by |", "|---|---|---|---|"]
     for e in EQUATIONS:
-        funcs = ", ".join(
-            f"{{ref}}`dualarm.{f} <{label(*f.rsplit('.', 1))}>`" for f in e.functions
-        )
+        funcs = ", ".join(f"{{ref}}`dualarm.{f} <{label(*f.rsplit('.', 1))}>`" for f in e.functions)
         tests = ", ".join(f"`{t}`" for t in e.tests)
         rows.append(f"| ({e.number}) | {e.what} | {funcs} | {tests} |")
     return "\n".join(rows)

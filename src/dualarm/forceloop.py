@@ -124,13 +124,15 @@ def measured_force_contraction(
     return float(np.max(np.abs(lam))), lam
 
 
-def observed_kf_limit(scenario: Scenario, lo: float, hi: float, t_final: float = 3.0,
-                      iterations: int = 8) -> tuple[float, float]:
+def observed_kf_limit(
+    scenario: Scenario, lo: float, hi: float, t_final: float = 3.0, iterations: int = 8
+) -> tuple[float, float]:
     """Bracket the K_f scale at which the simulated force loop starts to diverge (bisection).
 
     K_f = k I; ``lo`` must converge and ``hi`` diverge over ``t_final`` seconds. Returns the final
     bracket (k_converges, k_diverges).
     """
+
     def converges(k: float) -> bool:
         sc = replace(scenario, gains=replace(scenario.gains, Kf=(k,) * 4))
         return simulate(sc, t_final).success

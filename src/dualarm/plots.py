@@ -232,6 +232,9 @@ def precision_histogram(mc) -> Figure:
     ax.set_xlabel(r"$\max_i |e_{p,i}| \,/\, (\Delta_i / K_{p,i})$ after the transient [-]")
     ax.set_ylabel("runs")
     ax.legend(loc="upper left")
-    fig.suptitle(f"Monte Carlo: {mc.n_runs} plants inside the uncertainty box, "
-                 f"{mc.fraction_within:.1%} within the precision", fontsize=11)
+    fig.suptitle(
+        f"Monte Carlo: {mc.n_runs} plants inside the uncertainty box, "
+        f"{mc.fraction_within:.1%} within the precision",
+        fontsize=11,
+    )
     return fig
