@@ -713,7 +713,7 @@ def reaching_update(
     message = (
         f"{head}; λ_min(R) = {lam_r:.4g}, ε = {g.eps:.3g}, Δ × {values.get('Delta_scale', 1.0):.3g}"
         f": measured reaching time {reach}, t_max (26) = {bound.t_max:.3f} s; "
-        f"max ‖s‖ / envelope (28) = {ratio:.3f}"
+        f"max ‖s‖ / envelope (28) = {ratio:.3f} (≤ 1: the envelope holds)"
     )
     out = ReachingOutput(
         values=dict(values),
