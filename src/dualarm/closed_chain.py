@@ -35,13 +35,20 @@ __all__ = [
     "surface_constraint",
     "surface_jacobian",
     "surface_jacobian_dot",
+    "grasp_kinematics",
+    "grasp_kinematics_dot",
     "constraints",
     "constraint_jacobian",
+    "constraint_jacobian_from_grasps",
     "constraint_jacobian_dot",
+    "constraint_jacobian_dot_from_grasps",
     "constraint_drift",
     "chain_dynamics",
+    "chain_dynamics_from_grasps",
     "disturbance_torque",
+    "disturbance_torque_from_grasps",
     "chain_regressor",
+    "chain_regressor_from_grasps",
     "internal_force",
 ]
 
@@ -162,6 +169,54 @@ def surface_jacobian_dot(p, pd):
 
 
 @kernel
+def grasp_kinematics(q, lengths, geom):
+    """Each robot's grasp at q, the position-level pieces of (5), (9), (13), (17), stacked over
+    robot i = 1, 2 (index i - 1).
+
+    Computed once per state and shared by D, J_p, J_q, J_q^{-1}, M, G and f~ (the ``*_from_grasps``
+    functions), so that every arm's Jacobian and forward kinematics is evaluated once.
+
+    Returns
+    -------
+    A : ndarray (2, 3, 3)
+        Grasp Jacobians A_i = L_i J_i (5).
+    P : ndarray (2, 3)
+        The object pose Phi_i(q_i) seen through robot i's grasp (5).
+    Jc : ndarray (2, 3)
+        J_c(Phi_i), the circle's gradient at that pose (9).
+    """
+    A = np.empty((2, 3, 3))
+    P = np.empty((2, 3))
+    Jc = np.empty((2, 3))
+    for k in range(2):
+        qi = q[3 * k : 3 * k + 3]
+        A[k] = grasp_jacobian(k + 1, qi, lengths[k])
+        P[k] = object_pose_from_arm(k + 1, qi, lengths[k], geom)
+        Jc[k] = surface_jacobian(P[k])
+    return A, P, Jc
+
+
+@kernel
+def grasp_kinematics_dot(q, qd, A, P, lengths):
+    """The rate-level pieces at (q, qd), given :func:`grasp_kinematics` (A, P) at q.
+
+    Returns
+    -------
+    Ad : ndarray (2, 3, 3)
+        Adot_i = L_i Jdot_i (5).
+    Jcd : ndarray (2, 3)
+        dJ_c/dt at Phi_i along the object velocity pd_i = A_i qd_i.
+    """
+    Ad = np.empty((2, 3, 3))
+    Jcd = np.empty((2, 3))
+    for k in range(2):
+        qdi = qd[3 * k : 3 * k + 3]
+        Ad[k] = grasp_jacobian_dot(k + 1, q[3 * k : 3 * k + 3], qdi, lengths[k])
+        Jcd[k] = surface_jacobian_dot(P[k], dot(A[k], qdi))
+    return Ad, Jcd
+
+
+@kernel
 def constraints(q, lengths, geom):
     """Phi(q) (4,) = [Phi_1(q_1) - Phi_2(q_2); alpha Phi_0(Phi_1) + (1 - alpha) Phi_0(Phi_2)],
     Eq. (14)."""
@@ -180,46 +235,49 @@ def constraint_jacobian(q, lengths, geom):
 
     D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]]. The paper writes J_c(p)
     in both blocks; taking J_c at each robot's own estimate Phi_i makes D the exact Jacobian of
-    (14) everywhere, and the two agree on the constraint manifold.
+    (14) everywhere, and the two agree on the constraint manifold. Assembled by
+    :func:`constraint_jacobian_from_grasps` from :func:`grasp_kinematics`.
     """
-    alpha = geom[3]
-    q1 = q[0:3]
-    q2 = q[3:6]
-    A1 = grasp_jacobian(1, q1, lengths[0])
-    A2 = grasp_jacobian(2, q2, lengths[1])
-    Jc1 = surface_jacobian(object_pose_from_arm(1, q1, lengths[0], geom))
-    Jc2 = surface_jacobian(object_pose_from_arm(2, q2, lengths[1], geom))
+    A, _, Jc = grasp_kinematics(q, lengths, geom)
+    return constraint_jacobian_from_grasps(A, Jc, geom[3])
+
+
+@kernel
+def constraint_jacobian_from_grasps(A, Jc, alpha):
+    """D (4, 6) of (13) from the grasp Jacobians A_i and J_c(Phi_i) of :func:`grasp_kinematics`.
+
+    D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]].
+    """
     D = np.zeros((4, 6))
-    D[0:3, 0:3] = A1
-    D[0:3, 3:6] = -A2
-    D[3, 0:3] = alpha * dot(Jc1, A1)
-    D[3, 3:6] = (1.0 - alpha) * dot(Jc2, A2)
+    D[0:3, 0:3] = A[0]
+    D[0:3, 3:6] = -A[1]
+    D[3, 0:3] = alpha * dot(Jc[0], A[0])
+    D[3, 3:6] = (1.0 - alpha) * dot(Jc[1], A[1])
     return D
 
 
 @kernel
 def constraint_jacobian_dot(q, qd, lengths, geom):
-    """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13))."""
-    alpha = geom[3]
-    q1 = q[0:3]
-    q2 = q[3:6]
-    qd1 = qd[0:3]
-    qd2 = qd[3:6]
-    A1 = grasp_jacobian(1, q1, lengths[0])
-    A2 = grasp_jacobian(2, q2, lengths[1])
-    A1d = grasp_jacobian_dot(1, q1, qd1, lengths[0])
-    A2d = grasp_jacobian_dot(2, q2, qd2, lengths[1])
-    p1 = object_pose_from_arm(1, q1, lengths[0], geom)
-    p2 = object_pose_from_arm(2, q2, lengths[1], geom)
-    Jc1 = surface_jacobian(p1)
-    Jc2 = surface_jacobian(p2)
-    Jc1d = surface_jacobian_dot(p1, dot(A1, qd1))
-    Jc2d = surface_jacobian_dot(p2, dot(A2, qd2))
+    """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13)); assembled by
+    :func:`constraint_jacobian_dot_from_grasps`."""
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, geom[3])
+
+
+@kernel
+def constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha):
+    """Ddot (4, 6), the time derivative of (13), from :func:`grasp_kinematics` and
+    :func:`grasp_kinematics_dot`.
+
+    Ddot = [[Adot_1, -Adot_2], [alpha (Jdot_c1 A_1 + J_c1 Adot_1), (1 - alpha) (Jdot_c2 A_2 +
+    J_c2 Adot_2)]].
+    """
     Dd = np.zeros((4, 6))
-    Dd[0:3, 0:3] = A1d
-    Dd[0:3, 3:6] = -A2d
-    Dd[3, 0:3] = alpha * (dot(Jc1d, A1) + dot(Jc1, A1d))
-    Dd[3, 3:6] = (1.0 - alpha) * (dot(Jc2d, A2) + dot(Jc2, A2d))
+    Dd[0:3, 0:3] = Ad[0]
+    Dd[0:3, 3:6] = -Ad[1]
+    Dd[3, 0:3] = alpha * (dot(Jcd[0], A[0]) + dot(Jc[0], Ad[0]))
+    Dd[3, 3:6] = (1.0 - alpha) * (dot(Jcd[1], A[1]) + dot(Jc[1], Ad[1]))
     return Dd
 
 
@@ -235,8 +293,18 @@ def chain_dynamics(q, qd, beta, lengths, geom):
 
     M = blockdiag(M_1 + alpha A_1^T M_0 A_1, M_2 + (1 - alpha) A_2^T M_0 A_2),
     C = blockdiag(C_1 + alpha A_1^T M_0 Adot_1, C_2 + (1 - alpha) A_2^T M_0 Adot_2)  (C_0 = 0),
-    G = [G_1 + alpha A_1^T G_0; G_2 + (1 - alpha) A_2^T G_0].
+    G = [G_1 + alpha A_1^T G_0; G_2 + (1 - alpha) A_2^T G_0]; see
+    :func:`chain_dynamics_from_grasps`.
     """
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom)
+
+
+@kernel
+def chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom):
+    """M, C, G of (13) given the grasp Jacobians A_i and Adot_i (:func:`grasp_kinematics`,
+    :func:`grasp_kinematics_dot`); the arms' own M_i, C_i, G_i are (34)."""
     alpha = geom[3]
     g = geom[4]
     M0, G0 = object_dynamics(beta[0:2], g)
@@ -244,17 +312,14 @@ def chain_dynamics(q, qd, beta, lengths, geom):
     C = np.zeros((6, 6))
     G = np.zeros(6)
     for k in range(2):
-        i = k + 1
-        w = alpha if i == 1 else 1.0 - alpha
+        w = alpha if k == 0 else 1.0 - alpha
         qi = q[3 * k : 3 * k + 3]
         qdi = qd[3 * k : 3 * k + 3]
         Mi, Ci, Gi = arm_dynamics_kernel(qi, qdi, beta[2 + 6 * k : 8 + 6 * k], lengths[k], g)
-        Ai = grasp_jacobian(i, qi, lengths[k])
-        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        AtM0 = dot(Ai.T, M0)
-        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * dot(AtM0, Ai)
-        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * dot(AtM0, Aid)
-        G[3 * k : 3 * k + 3] = Gi + w * dot(Ai.T, G0)
+        AtM0 = dot(A[k].T, M0)
+        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * dot(AtM0, A[k])
+        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * dot(AtM0, Ad[k])
+        G[3 * k : 3 * k + 3] = Gi + w * dot(A[k].T, G0)
     return M, C, G
 
 
@@ -262,12 +327,16 @@ def chain_dynamics(q, qd, beta, lengths, geom):
 def disturbance_torque(q, f1, f2, f0, lengths, geom):
     """Joint-space disturbance f~(q, t) = [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0],
     Eq. (13). f1, f2 (3,) act on the joints of robots 1, 2; f0 (3,) on the object."""
-    alpha = geom[3]
-    A1 = grasp_jacobian(1, q[0:3], lengths[0])
-    A2 = grasp_jacobian(2, q[3:6], lengths[1])
-    out = np.zeros(6)
-    out[0:3] = f1 + alpha * dot(A1.T, f0)
-    out[3:6] = f2 + (1.0 - alpha) * dot(A2.T, f0)
+    A, _, _ = grasp_kinematics(q, lengths, geom)
+    return disturbance_torque_from_grasps(A, f1, f2, f0, geom[3])
+
+
+@kernel
+def disturbance_torque_from_grasps(A, f1, f2, f0, alpha):
+    """f~(q, t) of (13) given the grasp Jacobians A (2, 3, 3) of :func:`grasp_kinematics`."""
+    out = np.empty(6)
+    out[0:3] = f1 + alpha * dot(A[0].T, f0)
+    out[3:6] = f2 + (1.0 - alpha) * dot(A[1].T, f0)
     return out
 
 
@@ -276,22 +345,29 @@ def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
     """Y (6, 14) with M qdd_eq + C(q, qd) qd_eq + G = Y beta, Eqs. (15)-(16).
 
     Y = [[alpha A_1^T Y_0(pdd_1eq), Y_1, 0], [(1 - alpha) A_2^T Y_0(pdd_2eq), 0, Y_2]] with
-    pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq (Adot_i along the actual rates).
+    pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq (Adot_i along the actual rates); see
+    :func:`chain_regressor_from_grasps`.
     """
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom)
+
+
+@kernel
+def chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom):
+    """Y (6, 14) of (15)-(16) given A_i and Adot_i (:func:`grasp_kinematics`,
+    :func:`grasp_kinematics_dot`)."""
     alpha = geom[3]
     g = geom[4]
     Y = np.zeros((6, 14))
     for k in range(2):
-        i = k + 1
-        w = alpha if i == 1 else 1.0 - alpha
+        w = alpha if k == 0 else 1.0 - alpha
         qi = q[3 * k : 3 * k + 3]
         qdi = qd[3 * k : 3 * k + 3]
         ai = qdd_eq[3 * k : 3 * k + 3]
         vi = qd_eq[3 * k : 3 * k + 3]
-        Ai = grasp_jacobian(i, qi, lengths[k])
-        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        pdd_eq = dot(Ai, ai) + dot(Aid, vi)
-        Y[3 * k : 3 * k + 3, 0:2] = w * dot(Ai.T, object_regressor(pdd_eq, g))
+        pdd_eq = dot(A[k], ai) + dot(Ad[k], vi)
+        Y[3 * k : 3 * k + 3, 0:2] = w * dot(A[k].T, object_regressor(pdd_eq, g))
         Y[3 * k : 3 * k + 3, 2 + 6 * k : 8 + 6 * k] = arm_regressor(qi, qdi, ai, vi, lengths[k], g)
     return Y
 

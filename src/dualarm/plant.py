@@ -35,19 +35,30 @@ from ._linalg import dot, solve
 from .arm import inverse_kinematics_kernel
 from .closed_chain import (
     chain_dynamics,
+    chain_dynamics_from_grasps,
     constraint_drift,
     constraint_jacobian,
-    disturbance_torque,
+    disturbance_torque_from_grasps,
+    grasp_kinematics,
+    grasp_kinematics_dot,
 )
-from .reduced import motion_jacobian, motion_jacobian_dot, transformation_jacobian_inverse
+from .reduced import (
+    transformation_jacobian_dot_from_grasps,
+    transformation_jacobian_from_grasps,
+    transformation_jacobian_inverse,
+    transformation_jacobian_inverse_from_grasps,
+)
 
 __all__ = [
     "constrained_accelerations",
     "constrained_accelerations_kernel",
     "manifold_state",
     "manifold_state_kernel",
+    "manifold_configuration",
+    "manifold_rates",
     "reduced_state_derivative",
     "kkt_system",
+    "kkt_assemble",
     "kkt_solve",
     "plant_state",
     "state_rates",
@@ -74,13 +85,20 @@ def kkt_system(q, qd, fdist, beta, lengths, geom):
     """
     M, C, G = chain_dynamics(q, qd, beta, lengths, geom)
     D = constraint_jacobian(q, lengths, geom)
+    return kkt_assemble(M, C, G, D, constraint_drift(q, qd, lengths, geom), qd, fdist)
+
+
+@kernel
+def kkt_assemble(M, C, G, D, drift, qd, fdist):
+    """K = [M D^T; D 0] and b = [-C qd - G - f~; -Ddot qd] of (12)-(14) from their pieces:
+    M, C, G of (13), D (4, 6) and the drift Ddot qd (4,) (kernel, see :func:`kkt_system`)."""
     K = np.zeros((10, 10))
     K[0:6, 0:6] = M
     K[0:6, 6:10] = D.T
     K[6:10, 0:6] = D
-    b = np.zeros(10)
+    b = np.empty(10)
     b[0:6] = -dot(C, qd) - G - fdist
-    b[6:10] = -constraint_drift(q, qd, lengths, geom)
+    b[6:10] = -drift
     return K, b
 
 
@@ -148,26 +166,24 @@ def constrained_accelerations(q, qd, tau, fdist, beta, lengths, geom):
 
 
 @kernel
-def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
-    """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
+def manifold_configuration(rp, lengths, geom, elbow_signs):
+    """q on the constraint manifold from r_p = [x, theta] (kernel).
 
     The object is at p = [x, +sqrt(d3^2 - x^2), theta]; robot 1's hand at
     [x + d1, y, theta], robot 2's at [d2 - x, y, -theta] (own frames); q_i by
-    :func:`dualarm.arm.inverse_kinematics_kernel` with sign(q_i2) = elbow_signs[i - 1];
-    qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17).
+    :func:`dualarm.arm.inverse_kinematics_kernel` with sign(q_i2) = elbow_signs[i - 1].
 
     Returns
     -------
-    q, qd : ndarray (6,)
+    q : ndarray (6,)
     status : int
-        Index into :data:`STATUS_MESSAGES` (0 = ok); q, qd are zeros otherwise.
+        Index into :data:`STATUS_MESSAGES` (0 = ok); q is zeros otherwise.
     """
     q = np.zeros(6)
-    qd = np.zeros(6)
     d3 = geom[2]
     x = rp[0]
     if not (abs(x) < d3):
-        return q, qd, 1
+        return q, 1
     y = np.sqrt(d3 * d3 - x * x)
     xe = np.zeros(3)
     xe[0] = x + geom[0]
@@ -175,19 +191,43 @@ def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
     xe[2] = rp[1]
     q1, ok1 = inverse_kinematics_kernel(xe, lengths[0], elbow_signs[0])
     if not ok1:
-        return q, qd, 2
+        return q, 2
     xe[0] = geom[1] - x
     xe[2] = -rp[1]
     q2, ok2 = inverse_kinematics_kernel(xe, lengths[1], elbow_signs[1])
     if not ok2:
-        return q, qd, 3
+        return q, 3
     q[0:3] = q1
     q[3:6] = q2
+    return q, 0
+
+
+@kernel
+def manifold_rates(Jq_inv, rpd):
+    """qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17): the joint rates on the manifold."""
     rd = np.zeros(6)
     rd[4] = rpd[0]
     rd[5] = rpd[1]
-    qd[:] = dot(transformation_jacobian_inverse(q, lengths, geom), rd)
-    return q, qd, 0
+    return dot(Jq_inv, rd)
+
+
+@kernel
+def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
+    """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
+
+    q by :func:`manifold_configuration` (inverse kinematics);
+    qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17) (:func:`manifold_rates`).
+
+    Returns
+    -------
+    q, qd : ndarray (6,)
+    status : int
+        Index into :data:`STATUS_MESSAGES` (0 = ok); q, qd are zeros otherwise.
+    """
+    q, status = manifold_configuration(rp, lengths, geom, elbow_signs)
+    if status != 0:
+        return q, np.zeros(6), status
+    return q, manifold_rates(transformation_jacobian_inverse(q, lengths, geom), rpd), 0
 
 
 def manifold_state(rp, rpd, lengths, geom, elbow="up"):
@@ -231,6 +271,10 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
 def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
     """Everything :func:`reduced_state_derivative` needs at z that does not depend on the torque.
 
+    Every arm's kinematics is evaluated once (:func:`dualarm.closed_chain.grasp_kinematics` and
+    :func:`dualarm.closed_chain.grasp_kinematics_dot`) and shared by J_q, J_q^{-1}, Jdot_q, M, C,
+    G and f~; the same kinematics serves the controller at the sampling instants.
+
     Returns
     -------
     q, qd : ndarray (6,)
@@ -238,21 +282,33 @@ def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
     K, b : ndarray (10, 10), (10,)
         The KKT system of (12)-(14) at (q, qd) with the disturbance f~(q, t)
         (:func:`kkt_system`).
-    Jp : ndarray (2, 6)
-        J_p of (17).
-    Jpd_qd : ndarray (2,)
-        Jdot_p qd.
+    Jq, Jq_inv, Jqd : ndarray (6, 6)
+        J_q (17), its closed-form inverse and Jdot_q; J_p is ``Jq[4:6]``, D is ``Jq[0:4]``.
+    Jqd_qd : ndarray (6,)
+        Jdot_q qd (its first four entries are the drift Ddot qd, the last two Jdot_p qd).
+    A, Ad : ndarray (2, 3, 3)
+        The grasp Jacobians A_i (5) and their rates.
     status : int
         As :func:`manifold_state_kernel` (0 = ok; the other outputs are zeros otherwise).
     """
-    q, qd, status = manifold_state_kernel(z[0:2], z[2:4], lengths, geom, elbow_signs)
+    alpha = geom[3]
+    q, status = manifold_configuration(z[0:2], lengths, geom, elbow_signs)
     if status != 0:
-        return q, qd, np.zeros((10, 10)), np.zeros(10), np.zeros((2, 6)), np.zeros(2), status
-    fdist = disturbance_torque(q, f1, f2, f0, lengths, geom)
-    K, b = kkt_system(q, qd, fdist, beta, lengths, geom)
-    Jp = motion_jacobian(q, lengths, geom)
-    Jpd_qd = dot(motion_jacobian_dot(q, qd, lengths, geom), qd)
-    return q, qd, K, b, Jp, Jpd_qd, 0
+        z6 = np.zeros((6, 6))
+        z3 = np.zeros((2, 3, 3))
+        return (q, np.zeros(6), np.zeros((10, 10)), np.zeros(10), z6, z6, z6, np.zeros(6),
+                z3, z3, status)  # fmt: skip
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Jq = transformation_jacobian_from_grasps(A, Jc, alpha)
+    Jq_inv = transformation_jacobian_inverse_from_grasps(A, Jc, alpha)
+    qd = manifold_rates(Jq_inv, z[2:4])
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    Jqd = transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
+    Jqd_qd = dot(Jqd, qd)
+    fdist = disturbance_torque_from_grasps(A, f1, f2, f0, alpha)
+    M, C, G = chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom)
+    K, b = kkt_assemble(M, C, G, Jq[0:4], Jqd_qd[0:4], qd, fdist)
+    return q, qd, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, 0
 
 
 @kernel
@@ -301,8 +357,10 @@ def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_sign
         0 if z is a valid manifold state, else an index into :data:`STATUS_MESSAGES`
         (then zdot, qdd and f are zeros).
     """
-    q, qd, K, b, Jp, Jpd_qd, status = plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs)
+    q, qd, K, b, Jq, _, _, Jqd_qd, _, _, status = plant_state(
+        z, f1, f2, f0, beta, lengths, geom, elbow_signs
+    )
     if status != 0:
         return np.zeros(4), q, qd, np.zeros(6), np.zeros(4), status
     qdd, f = kkt_solve(K, b, tau)
-    return state_rates(z, qdd, Jp, Jpd_qd), q, qd, qdd, f, 0
+    return state_rates(z, qdd, Jq[4:6], Jqd_qd[4:6]), q, qd, qdd, f, 0

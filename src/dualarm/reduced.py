@@ -18,26 +18,31 @@ from ._jit import kernel
 from ._linalg import dot, inv
 from .closed_chain import (
     chain_dynamics,
-    chain_regressor,
-    constraint_jacobian,
-    constraint_jacobian_dot,
-    grasp_jacobian,
-    grasp_jacobian_dot,
+    chain_regressor_from_grasps,
+    constraint_jacobian_dot_from_grasps,
+    constraint_jacobian_from_grasps,
+    grasp_kinematics,
+    grasp_kinematics_dot,
     object_pose_from_arm,
-    surface_jacobian,
 )
 
 __all__ = [
     "generalized_coordinates",
     "motion_jacobian",
+    "motion_jacobian_from_grasps",
     "motion_jacobian_dot",
+    "motion_jacobian_dot_from_grasps",
     "transformation_jacobian",
+    "transformation_jacobian_from_grasps",
     "transformation_jacobian_dot",
+    "transformation_jacobian_dot_from_grasps",
     "transformation_jacobian_inverse",
+    "transformation_jacobian_inverse_from_grasps",
     "reduced_dynamics",
     "reduced_disturbance",
     "reduced_regressor",
     "reduced_regressor_with_jacobians",
+    "reduced_regressor_from_grasps",
 ]
 
 
@@ -57,52 +62,80 @@ def generalized_coordinates(q, lengths, geom):
 @kernel
 def motion_jacobian(q, lengths, geom):
     """J_p = dPsi/dq (2, 6) = rows x and theta of [alpha A_1, (1 - alpha) A_2], Eq. (17)."""
-    alpha = geom[3]
-    A1 = grasp_jacobian(1, q[0:3], lengths[0])
-    A2 = grasp_jacobian(2, q[3:6], lengths[1])
+    A, _, _ = grasp_kinematics(q, lengths, geom)
+    return motion_jacobian_from_grasps(A, geom[3])
+
+
+@kernel
+def motion_jacobian_from_grasps(A, alpha):
+    """J_p (2, 6) of (17) from the grasp Jacobians A (2, 3, 3) of
+    :func:`dualarm.closed_chain.grasp_kinematics`."""
     Jp = np.zeros((2, 6))
-    Jp[0, 0:3] = alpha * A1[0]
-    Jp[0, 3:6] = (1.0 - alpha) * A2[0]
-    Jp[1, 0:3] = alpha * A1[2]
-    Jp[1, 3:6] = (1.0 - alpha) * A2[2]
+    Jp[0, 0:3] = alpha * A[0, 0]
+    Jp[0, 3:6] = (1.0 - alpha) * A[1, 0]
+    Jp[1, 0:3] = alpha * A[0, 2]
+    Jp[1, 3:6] = (1.0 - alpha) * A[1, 2]
     return Jp
 
 
 @kernel
 def motion_jacobian_dot(q, qd, lengths, geom):
     """dJ_p/dt (2, 6) along qd."""
-    alpha = geom[3]
-    A1d = grasp_jacobian_dot(1, q[0:3], qd[0:3], lengths[0])
-    A2d = grasp_jacobian_dot(2, q[3:6], qd[3:6], lengths[1])
-    Jpd = np.zeros((2, 6))
-    Jpd[0, 0:3] = alpha * A1d[0]
-    Jpd[0, 3:6] = (1.0 - alpha) * A2d[0]
-    Jpd[1, 0:3] = alpha * A1d[2]
-    Jpd[1, 3:6] = (1.0 - alpha) * A2d[2]
-    return Jpd
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return motion_jacobian_dot_from_grasps(Ad, geom[3])
+
+
+@kernel
+def motion_jacobian_dot_from_grasps(Ad, alpha):
+    """dJ_p/dt (2, 6) from Adot (2, 3, 3) of :func:`dualarm.closed_chain.grasp_kinematics_dot`."""
+    return motion_jacobian_from_grasps(Ad, alpha)
 
 
 @kernel
 def transformation_jacobian(q, lengths, geom):
     """J_q = [D; J_p] (6, 6), r-dot = J_q q-dot, Eq. (17)."""
-    Jq = np.zeros((6, 6))
-    Jq[0:4] = constraint_jacobian(q, lengths, geom)
-    Jq[4:6] = motion_jacobian(q, lengths, geom)
+    A, _, Jc = grasp_kinematics(q, lengths, geom)
+    return transformation_jacobian_from_grasps(A, Jc, geom[3])
+
+
+@kernel
+def transformation_jacobian_from_grasps(A, Jc, alpha):
+    """J_q = [D; J_p] (6, 6) of (17) from :func:`dualarm.closed_chain.grasp_kinematics`."""
+    Jq = np.empty((6, 6))
+    Jq[0:4] = constraint_jacobian_from_grasps(A, Jc, alpha)
+    Jq[4:6] = motion_jacobian_from_grasps(A, alpha)
     return Jq
 
 
 @kernel
 def transformation_jacobian_dot(q, qd, lengths, geom):
     """Jdot_q = [Ddot; Jdot_p] (6, 6) along qd (used in (19) and (21))."""
-    Jqd = np.zeros((6, 6))
-    Jqd[0:4] = constraint_jacobian_dot(q, qd, lengths, geom)
-    Jqd[4:6] = motion_jacobian_dot(q, qd, lengths, geom)
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, geom[3])
+
+
+@kernel
+def transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha):
+    """Jdot_q = [Ddot; Jdot_p] (6, 6) from :func:`dualarm.closed_chain.grasp_kinematics` and
+    :func:`dualarm.closed_chain.grasp_kinematics_dot`."""
+    Jqd = np.empty((6, 6))
+    Jqd[0:4] = constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
+    Jqd[4:6] = motion_jacobian_dot_from_grasps(Ad, alpha)
     return Jqd
 
 
 @kernel
 def transformation_jacobian_inverse(q, lengths, geom):
-    """J_q^{-1} (6, 6) in closed form.
+    """J_q^{-1} (6, 6) in closed form; see :func:`transformation_jacobian_inverse_from_grasps`."""
+    A, _, Jc = grasp_kinematics(q, lengths, geom)
+    return transformation_jacobian_inverse_from_grasps(A, Jc, geom[3])
+
+
+@kernel
+def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
+    """J_q^{-1} (6, 6) in closed form, from :func:`dualarm.closed_chain.grasp_kinematics`.
 
     J_q = S blockdiag(A_1, A_2), where S maps the two robots' object velocities
     [pd_1; pd_2] to r-dot. Write u = pd_1 - pd_2 (rows 1-3 of r-dot) and
@@ -113,13 +146,8 @@ def transformation_jacobian_inverse(q, lengths, geom):
     A_i^{-1} = J_i^{-1} L_i (L_i^{-1} = L_i). Singular only where an arm Jacobian is singular or
     cbar_y = 0.
     """
-    alpha = geom[3]
-    q1 = q[0:3]
-    q2 = q[3:6]
-    Jc1 = surface_jacobian(object_pose_from_arm(1, q1, lengths[0], geom))
-    Jc2 = surface_jacobian(object_pose_from_arm(2, q2, lengths[1], geom))
-    cbar = alpha * Jc1 + (1.0 - alpha) * Jc2
-    dJc = alpha * (1.0 - alpha) * (Jc1 - Jc2)
+    cbar = alpha * Jc[0] + (1.0 - alpha) * Jc[1]
+    dJc = alpha * (1.0 - alpha) * (Jc[0] - Jc[1])
     # W (3, 6): w = W r-dot; U (3, 6): u = U r-dot
     W = np.zeros((3, 6))
     W[0, 4] = 1.0
@@ -133,11 +161,9 @@ def transformation_jacobian_inverse(q, lengths, geom):
     U[0, 0] = 1.0
     U[1, 1] = 1.0
     U[2, 2] = 1.0
-    A1inv = inv(grasp_jacobian(1, q1, lengths[0]))
-    A2inv = inv(grasp_jacobian(2, q2, lengths[1]))
-    Jinv = np.zeros((6, 6))
-    Jinv[0:3] = dot(A1inv, W + (1.0 - alpha) * U)
-    Jinv[3:6] = dot(A2inv, W - alpha * U)
+    Jinv = np.empty((6, 6))
+    Jinv[0:3] = dot(inv(A[0]), W + (1.0 - alpha) * U)
+    Jinv[3:6] = dot(inv(A[1]), W - alpha * U)
     return Jinv
 
 
@@ -189,8 +215,17 @@ def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
 
 @kernel
 def reduced_regressor_with_jacobians(Jinv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom):
-    """:func:`reduced_regressor` given J_q^{-1} and Jdot_q at (q, qd) (the controller has them)."""
+    """:func:`reduced_regressor` given J_q^{-1} and Jdot_q at (q, qd)."""
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return reduced_regressor_from_grasps(Jinv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom)
+
+
+@kernel
+def reduced_regressor_from_grasps(Jinv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom):
+    """:func:`reduced_regressor` given J_q^{-1}, Jdot_q and the grasp Jacobians A_i, Adot_i at
+    (q, qd) (the closed loop has them all from the plant state)."""
     qd_eq = dot(Jinv, rd_eq)
     qdd_eq = dot(Jinv, rdd_eq - dot(Jqd, qd_eq))
-    Yr = dot(Jinv.T, chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom))
-    return Yr, qdd_eq, qd_eq
+    Y = chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom)
+    return dot(Jinv.T, Y), qdd_eq, qd_eq

@@ -34,7 +34,6 @@ from dualarm import _validate
 from dualarm._jit import kernel, parallel_kernel, prange
 from dualarm.closed_chain import constraints
 from dualarm.plant import kkt_solve, plant_state, state_rates
-from dualarm.reduced import transformation_jacobian, transformation_jacobian_inverse
 from dualarm.scenario import Scenario, desired_force, desired_motion
 from dualarm.vsc import SAT, SGN, control_torque_with_jacobians
 
@@ -150,7 +149,8 @@ def sample_state(
     dist: np.ndarray,
 ):
     """The plant at (t, z) up to the torque: :func:`dualarm.plant.plant_state` with the
-    disturbances of Section IV at time t. Returns (q, qd, K, b, Jp, Jpd_qd, status)."""
+    disturbances of Section IV at time t. Returns its tuple (q, qd, K, b, Jq, Jq_inv, Jqd,
+    Jqd_qd, A, Ad, status)."""
     f1, f2, f0 = disturbance_forces(t, dist)
     return plant_state(z[0:4], f1, f2, f0, beta, lengths, geom, elbow)
 
@@ -158,10 +158,11 @@ def sample_state(
 @kernel
 def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
     """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
-    _, _, K, b, Jp, Jpd_qd, _ = state
+    K = state[2]
+    b = state[3]
     qdd, f = kkt_solve(K, b, tau)
     dz = np.empty(8)
-    dz[0:4] = state_rates(z, qdd, Jp, Jpd_qd)
+    dz[0:4] = state_rates(z, qdd, state[4][4:6], state[7][4:6])
     dz[4:8] = f - desired_force(t, traj)
     return dz, f
 
@@ -193,7 +194,7 @@ def plant_rates(
         0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
     """
     state = sample_state(t, z, beta, lengths, geom, elbow, dist)
-    status = state[6]
+    status = state[10]
     if status != 0:
         return np.zeros(8), np.zeros(4), status
     dz, f = sample_rates(t, z, tau, state, traj)
@@ -280,11 +281,9 @@ def _closed_loop(
     state = sample_state(0.0, z, beta, lengths, geom, elbow, dist)
     for k in range(n):
         t = k * Ts
-        q, qd, _, _, _, _, st = state
+        q, qd, _, _, Jq, Jq_inv, Jqd, _, A, Ad, st = state
         if st != 0:
             return k, 3 if st == 1 else 4
-        Jq = transformation_jacobian(q, lengths, geom)
-        Jq_inv = transformation_jacobian_inverse(q, lengths, geom)
         if jq_condition(Jq, Jq_inv) > 1e8:
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
@@ -292,6 +291,9 @@ def _closed_loop(
         tau, s = control_torque_with_jacobians(
             Jq,
             Jq_inv,
+            Jqd,
+            A,
+            Ad,
             q,
             qd,
             z[0:2],
@@ -344,7 +346,7 @@ def _closed_loop(
         if abs(z[0]) >= d3:
             return k + 1, 3
         state = sample_state(t + Ts, z, beta, lengths, geom, elbow, dist)
-        st = state[6]
+        st = state[10]
         if st != 0:
             return k + 1, 3 if st == 1 else 4
         _, f_meas = sample_rates(t + Ts, z, tau, state, traj)

@@ -11,12 +11,12 @@ import numpy as np
 
 from dualarm._jit import kernel
 from dualarm._linalg import dot
-from dualarm.closed_chain import grasp_jacobian
+from dualarm.closed_chain import grasp_jacobian, grasp_kinematics, grasp_kinematics_dot
 from dualarm.reduced import (
-    reduced_regressor_with_jacobians,
-    transformation_jacobian,
-    transformation_jacobian_dot,
-    transformation_jacobian_inverse,
+    reduced_regressor_from_grasps,
+    transformation_jacobian_dot_from_grasps,
+    transformation_jacobian_from_grasps,
+    transformation_jacobian_inverse_from_grasps,
 )
 
 __all__ = [
@@ -26,6 +26,7 @@ __all__ = [
     "equivalent_velocities",
     "switching_term",
     "disturbance_bound",
+    "disturbance_bound_from_grasps",
     "uncertainty_bound",
     "control_torque",
     "control_torque_with_jacobians",
@@ -132,11 +133,21 @@ def disturbance_bound(
     df_obj : ndarray (3,)
         Bound delta f~_0 of the object's disturbance.
     """
-    A1 = grasp_jacobian(1, q[:3], lengths[0])
-    A2 = grasp_jacobian(2, q[3:], lengths[1])
+    A = np.empty((2, 3, 3))
+    A[0] = grasp_jacobian(1, q[:3], lengths[0])
+    A[1] = grasp_jacobian(2, q[3:], lengths[1])
+    return disturbance_bound_from_grasps(A, alpha, df_arm, df_obj)
+
+
+@kernel
+def disturbance_bound_from_grasps(
+    A: np.ndarray, alpha: float, df_arm: np.ndarray, df_obj: np.ndarray
+) -> np.ndarray:
+    """delta f-bar of (25) given the grasp Jacobians A (2, 3, 3) of
+    :func:`dualarm.closed_chain.grasp_kinematics`."""
     out = np.empty(6)
-    out[:3] = df_arm + alpha * dot(np.abs(A1.T), df_obj)
-    out[3:] = df_arm + (1.0 - alpha) * dot(np.abs(A2.T), df_obj)
+    out[:3] = df_arm + alpha * dot(np.abs(A[0].T), df_obj)
+    out[3:] = df_arm + (1.0 - alpha) * dot(np.abs(A[1].T), df_obj)
     return out
 
 
@@ -182,7 +193,7 @@ def control_torque(
     ``f_meas`` is the force measured at the sampling instant; it enters both "+ B f" and
     e_f = f - f_d in r_eq'' (this is the sampled force loop, see :mod:`dualarm.forceloop`).
     The law itself is written out in :func:`control_torque_with_jacobians`; this entry point
-    first computes J_q (17) and its closed-form inverse.
+    first computes the arms' grasp kinematics, J_q (17), its closed-form inverse and Jdot_q.
 
     Returns
     -------
@@ -191,11 +202,18 @@ def control_torque(
     s : ndarray (6,)
         The switching function (22) at this instant.
     """
-    Jq = transformation_jacobian(q, lengths, geom)
-    Jq_inv = transformation_jacobian_inverse(q, lengths, geom)  # closed form (17)
+    alpha = geom[3]
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    Jq = transformation_jacobian_from_grasps(A, Jc, alpha)
+    Jq_inv = transformation_jacobian_inverse_from_grasps(A, Jc, alpha)  # closed form (17)
+    Jqd = transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
     return control_torque_with_jacobians(
         Jq,
         Jq_inv,
+        Jqd,
+        A,
+        Ad,
         q,
         qd,
         rp,
@@ -225,6 +243,9 @@ def control_torque(
 def control_torque_with_jacobians(
     Jq: np.ndarray,
     Jq_inv: np.ndarray,
+    Jqd: np.ndarray,
+    A: np.ndarray,
+    Ad: np.ndarray,
     q: np.ndarray,
     qd: np.ndarray,
     rp: np.ndarray,
@@ -248,18 +269,19 @@ def control_torque_with_jacobians(
     Kp: np.ndarray,
     mode: int,
 ):
-    """:func:`control_torque` given J_q and J_q^{-1} at q (the closed loop has them: it also
-    tests J_q for singularity with them)."""
+    """:func:`control_torque` given J_q, J_q^{-1}, Jdot_q and the grasp Jacobians A_i, Adot_i
+    (2, 3, 3) at (q, qd): the closed loop has them from the plant state at the sampling instant
+    (the kinematics is known exactly, so the controller's and the plant's are the same numbers),
+    and it tests J_q for singularity with them."""
     ef = f_meas - fd
     ep = rp - rpd
     ep_dot = rp_dot - rpd_dot
     s = switching_function(int_ef, ep, ep_dot, Kf, Kp)
     rd_eq, rdd_eq = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp)
-    Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
-    Y_r, qdd_eq, qd_eq = reduced_regressor_with_jacobians(
-        Jq_inv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom
+    Y_r, qdd_eq, qd_eq = reduced_regressor_from_grasps(
+        Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
     )
-    dfbar = disturbance_bound(q, lengths, geom[3], df_arm, df_obj)
+    dfbar = disturbance_bound_from_grasps(A, geom[3], df_arm, df_obj)
     dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
     sw = switching_term(s, Delta, mode)
     T = dot(Y_r, beta_hat) - dot(R, s) - dT * sw - eps * sw
