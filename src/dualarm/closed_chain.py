@@ -246,13 +246,18 @@ def constraint_jacobian(q, lengths, geom):
 def constraint_jacobian_from_grasps(A, Jc, alpha):
     """D (4, 6) of (13) from the grasp Jacobians A_i and J_c(Phi_i) of :func:`grasp_kinematics`.
 
-    D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]].
+    D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]], written out column by
+    column (one allocation: this runs four times per control period).
     """
-    D = np.zeros((4, 6))
-    D[0:3, 0:3] = A[0]
-    D[0:3, 3:6] = -A[1]
-    D[3, 0:3] = alpha * dot(Jc[0], A[0])
-    D[3, 3:6] = (1.0 - alpha) * dot(Jc[1], A[1])
+    D = np.empty((4, 6))
+    for k in range(2):
+        sign = 1.0 if k == 0 else -1.0
+        w = alpha if k == 0 else 1.0 - alpha
+        for j in range(3):
+            col = 3 * k + j
+            for r in range(3):
+                D[r, col] = sign * A[k, r, j]
+            D[3, col] = w * (Jc[k, 0] * A[k, 0, j] + Jc[k, 1] * A[k, 1, j] + Jc[k, 2] * A[k, 2, j])
     return D
 
 
@@ -271,13 +276,19 @@ def constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha):
     :func:`grasp_kinematics_dot`.
 
     Ddot = [[Adot_1, -Adot_2], [alpha (Jdot_c1 A_1 + J_c1 Adot_1), (1 - alpha) (Jdot_c2 A_2 +
-    J_c2 Adot_2)]].
+    J_c2 Adot_2)]], written out column by column like :func:`constraint_jacobian_from_grasps`.
     """
-    Dd = np.zeros((4, 6))
-    Dd[0:3, 0:3] = Ad[0]
-    Dd[0:3, 3:6] = -Ad[1]
-    Dd[3, 0:3] = alpha * (dot(Jcd[0], A[0]) + dot(Jc[0], Ad[0]))
-    Dd[3, 3:6] = (1.0 - alpha) * (dot(Jcd[1], A[1]) + dot(Jc[1], Ad[1]))
+    Dd = np.empty((4, 6))
+    for k in range(2):
+        sign = 1.0 if k == 0 else -1.0
+        w = alpha if k == 0 else 1.0 - alpha
+        for j in range(3):
+            col = 3 * k + j
+            for r in range(3):
+                Dd[r, col] = sign * Ad[k, r, j]
+            JcdA = Jcd[k, 0] * A[k, 0, j] + Jcd[k, 1] * A[k, 1, j] + Jcd[k, 2] * A[k, 2, j]
+            JcAd = Jc[k, 0] * Ad[k, 0, j] + Jc[k, 1] * Ad[k, 1, j] + Jc[k, 2] * Ad[k, 2, j]
+            Dd[3, col] = w * (JcdA + JcAd)
     return Dd
 
 
@@ -304,22 +315,38 @@ def chain_dynamics(q, qd, beta, lengths, geom):
 @kernel
 def chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom):
     """M, C, G of (13) given the grasp Jacobians A_i and Adot_i (:func:`grasp_kinematics`,
-    :func:`grasp_kinematics_dot`); the arms' own M_i, C_i, G_i are (34)."""
+    :func:`grasp_kinematics_dot`); the arms' own M_i, C_i, G_i are (34).
+
+    Block i: M_i + w_i A_i^T M_0 A_i, C_i + w_i A_i^T M_0 Adot_i and G_i + w_i A_i^T G_0, with
+    w_1 = alpha, w_2 = 1 - alpha; the products are written out entry by entry (the same sums,
+    in the same order, as ``(A_i.T @ M_0) @ A_i``), to allocate nothing per entry.
+    """
     alpha = geom[3]
     g = geom[4]
     M0, G0 = object_dynamics(beta[0:2], g)
     M = np.zeros((6, 6))
     C = np.zeros((6, 6))
-    G = np.zeros(6)
+    G = np.empty(6)
     for k in range(2):
         w = alpha if k == 0 else 1.0 - alpha
-        qi = q[3 * k : 3 * k + 3]
-        qdi = qd[3 * k : 3 * k + 3]
-        Mi, Ci, Gi = arm_dynamics_kernel(qi, qdi, beta[2 + 6 * k : 8 + 6 * k], lengths[k], g)
+        o = 3 * k
+        Mi, Ci, Gi = arm_dynamics_kernel(
+            q[o : o + 3], qd[o : o + 3], beta[2 + 6 * k : 8 + 6 * k], lengths[k], g
+        )
         AtM0 = dot(A[k].T, M0)
-        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * dot(AtM0, A[k])
-        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * dot(AtM0, Ad[k])
-        G[3 * k : 3 * k + 3] = Gi + w * dot(A[k].T, G0)
+        for r in range(3):
+            for c in range(3):
+                m = 0.0
+                cc = 0.0
+                for j in range(3):
+                    m += AtM0[r, j] * A[k, j, c]
+                    cc += AtM0[r, j] * Ad[k, j, c]
+                M[o + r, o + c] = Mi[r, c] + w * m
+                C[o + r, o + c] = Ci[r, c] + w * cc
+            gr = 0.0
+            for j in range(3):
+                gr += A[k, j, r] * G0[j]
+            G[o + r] = Gi[r] + w * gr
     return M, C, G
 
 

@@ -69,12 +69,14 @@ def motion_jacobian(q, lengths, geom):
 @kernel
 def motion_jacobian_from_grasps(A, alpha):
     """J_p (2, 6) of (17) from the grasp Jacobians A (2, 3, 3) of
-    :func:`dualarm.closed_chain.grasp_kinematics`."""
-    Jp = np.zeros((2, 6))
-    Jp[0, 0:3] = alpha * A[0, 0]
-    Jp[0, 3:6] = (1.0 - alpha) * A[1, 0]
-    Jp[1, 0:3] = alpha * A[0, 2]
-    Jp[1, 3:6] = (1.0 - alpha) * A[1, 2]
+    :func:`dualarm.closed_chain.grasp_kinematics`: rows x and theta of
+    [alpha A_1, (1 - alpha) A_2]."""
+    Jp = np.empty((2, 6))
+    for j in range(3):
+        Jp[0, j] = alpha * A[0, 0, j]
+        Jp[0, 3 + j] = (1.0 - alpha) * A[1, 0, j]
+        Jp[1, j] = alpha * A[0, 2, j]
+        Jp[1, 3 + j] = (1.0 - alpha) * A[1, 2, j]
     return Jp
 
 
