@@ -101,16 +101,12 @@ def object_pose_from_arm(i, qi, Li, geom):
 
     Robot 1: p = [x_e1 - d1, y_e1, theta_1]; robot 2: p = [d2 - x_e2, y_e2, -theta_2].
     """
-    x = forward_kinematics(qi, Li)
-    p = np.zeros(3)
+    p = forward_kinematics(qi, Li)  # x^i, turned into p in place
     if i == 1:
-        p[0] = x[0] - geom[0]
-        p[1] = x[1]
-        p[2] = x[2]
+        p[0] = p[0] - geom[0]
     else:
-        p[0] = geom[1] - x[0]
-        p[1] = x[1]
-        p[2] = -x[2]
+        p[0] = geom[1] - p[0]
+        p[2] = -p[2]
     return p
 
 
@@ -360,10 +356,14 @@ def disturbance_torque(q, f1, f2, f0, lengths, geom):
 
 @kernel
 def disturbance_torque_from_grasps(A, f1, f2, f0, alpha):
-    """f~(q, t) of (13) given the grasp Jacobians A (2, 3, 3) of :func:`grasp_kinematics`."""
+    """f~(q, t) of (13) given the grasp Jacobians A (2, 3, 3) of :func:`grasp_kinematics`:
+    [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0], written out entry by entry."""
     out = np.empty(6)
-    out[0:3] = f1 + alpha * dot(A[0].T, f0)
-    out[3:6] = f2 + (1.0 - alpha) * dot(A[1].T, f0)
+    for r in range(3):
+        a1 = A[0, 0, r] * f0[0] + A[0, 1, r] * f0[1] + A[0, 2, r] * f0[2]
+        a2 = A[1, 0, r] * f0[0] + A[1, 1, r] * f0[1] + A[1, 2, r] * f0[2]
+        out[r] = f1[r] + alpha * a1
+        out[3 + r] = f2[r] + (1.0 - alpha) * a2
     return out
 
 

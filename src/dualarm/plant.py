@@ -93,12 +93,18 @@ def kkt_assemble(M, C, G, D, drift, qd, fdist):
     """K = [M D^T; D 0] and b = [-C qd - G - f~; -Ddot qd] of (12)-(14) from their pieces:
     M, C, G of (13), D (4, 6) and the drift Ddot qd (4,) (kernel, see :func:`kkt_system`)."""
     K = np.zeros((10, 10))
-    K[0:6, 0:6] = M
-    K[0:6, 6:10] = D.T
-    K[6:10, 0:6] = D
     b = np.empty(10)
-    b[0:6] = -dot(C, qd) - G - fdist
-    b[6:10] = -drift
+    for i in range(6):
+        Cqd = 0.0
+        for j in range(6):
+            K[i, j] = M[i, j]
+            Cqd += C[i, j] * qd[j]
+        for j in range(4):
+            K[i, 6 + j] = D[j, i]
+            K[6 + j, i] = D[j, i]
+        b[i] = -Cqd - G[i] - fdist[i]
+    for j in range(4):
+        b[6 + j] = -drift[j]
     return K, b
 
 

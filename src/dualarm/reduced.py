@@ -150,7 +150,7 @@ def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
     """
     cbar = alpha * Jc[0] + (1.0 - alpha) * Jc[1]
     dJc = alpha * (1.0 - alpha) * (Jc[0] - Jc[1])
-    # W (3, 6): w = W r-dot; U (3, 6): u = U r-dot
+    # W (3, 6): w = W r-dot
     W = np.zeros((3, 6))
     W[0, 4] = 1.0
     W[2, 5] = 1.0
@@ -159,13 +159,14 @@ def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
     W[1, 2] = -dJc[2] / cbar[1]
     W[1, 3] = 1.0 / cbar[1]
     W[1, 4] = -cbar[0] / cbar[1]
-    U = np.zeros((3, 6))
-    U[0, 0] = 1.0
-    U[1, 1] = 1.0
-    U[2, 2] = 1.0
+    # pd_1 = (W + (1 - alpha) U) r-dot, pd_2 = (W - alpha U) r-dot, with U = [I_3, 0]
     Jinv = np.empty((6, 6))
-    Jinv[0:3] = dot(inv(A[0]), W + (1.0 - alpha) * U)
-    Jinv[3:6] = dot(inv(A[1]), W - alpha * U)
+    for k in range(2):
+        B = W.copy()
+        c = 1.0 - alpha if k == 0 else -alpha
+        for r in range(3):
+            B[r, r] += c
+        Jinv[3 * k : 3 * k + 3] = dot(inv(A[k]), B)
     return Jinv
 
 
