@@ -387,15 +387,30 @@ def chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom):
     alpha = geom[3]
     g = geom[4]
     Y = np.zeros((6, 14))
+    pdd_eq = np.empty(3)
     for k in range(2):
         w = alpha if k == 0 else 1.0 - alpha
-        qi = q[3 * k : 3 * k + 3]
-        qdi = qd[3 * k : 3 * k + 3]
-        ai = qdd_eq[3 * k : 3 * k + 3]
-        vi = qd_eq[3 * k : 3 * k + 3]
-        pdd_eq = dot(A[k], ai) + dot(Ad[k], vi)
-        Y[3 * k : 3 * k + 3, 0:2] = w * dot(A[k].T, object_regressor(pdd_eq, g))
-        Y[3 * k : 3 * k + 3, 2 + 6 * k : 8 + 6 * k] = arm_regressor(qi, qdi, ai, vi, lengths[k], g)
+        o = 3 * k
+        for r in range(3):  # pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq
+            a = 0.0
+            v = 0.0
+            for j in range(3):
+                a += A[k, r, j] * qdd_eq[o + j]
+                v += Ad[k, r, j] * qd_eq[o + j]
+            pdd_eq[r] = a + v
+        Y0 = object_regressor(pdd_eq, g)
+        for r in range(3):  # w_i A_i^T Y_0
+            for c in range(2):
+                acc = 0.0
+                for j in range(3):
+                    acc += A[k, j, r] * Y0[j, c]
+                Y[o + r, c] = w * acc
+        Yi = arm_regressor(
+            q[o : o + 3], qd[o : o + 3], qdd_eq[o : o + 3], qd_eq[o : o + 3], lengths[k], g
+        )
+        for r in range(3):
+            for c in range(6):
+                Y[o + r, 2 + 6 * k + c] = Yi[r, c]
     return Y
 
 

@@ -159,14 +159,17 @@ def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
     W[1, 2] = -dJc[2] / cbar[1]
     W[1, 3] = 1.0 / cbar[1]
     W[1, 4] = -cbar[0] / cbar[1]
-    # pd_1 = (W + (1 - alpha) U) r-dot, pd_2 = (W - alpha U) r-dot, with U = [I_3, 0]
+    # q-dot_i = A_i^{-1} B_i r-dot with B_1 = W + (1 - alpha) U, B_2 = W - alpha U, U = [I_3, 0]
     Jinv = np.empty((6, 6))
     for k in range(2):
-        B = W.copy()
+        Ainv = inv(A[k])
         c = 1.0 - alpha if k == 0 else -alpha
-        for r in range(3):
-            B[r, r] += c
-        Jinv[3 * k : 3 * k + 3] = dot(inv(A[k]), B)
+        for col in range(6):
+            b0 = W[0, col] + c if col == 0 else W[0, col]
+            b1 = W[1, col] + c if col == 1 else W[1, col]
+            b2 = W[2, col] + c if col == 2 else W[2, col]
+            for r in range(3):
+                Jinv[3 * k + r, col] = Ainv[r, 0] * b0 + Ainv[r, 1] * b1 + Ainv[r, 2] * b2
     return Jinv
 
 

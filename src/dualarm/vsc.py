@@ -146,8 +146,13 @@ def disturbance_bound_from_grasps(
     """delta f-bar of (25) given the grasp Jacobians A (2, 3, 3) of
     :func:`dualarm.closed_chain.grasp_kinematics`."""
     out = np.empty(6)
-    out[:3] = df_arm + alpha * dot(np.abs(A[0].T), df_obj)
-    out[3:] = df_arm + (1.0 - alpha) * dot(np.abs(A[1].T), df_obj)
+    for k in range(2):
+        w = alpha if k == 0 else 1.0 - alpha
+        for r in range(3):
+            a = 0.0
+            for j in range(3):
+                a += abs(A[k, j, r]) * df_obj[j]  # |A_i^T| delta f_0
+            out[3 * k + r] = df_arm[r] + w * a
     return out
 
 
@@ -155,8 +160,21 @@ def disturbance_bound_from_grasps(
 def uncertainty_bound(
     Y_r: np.ndarray, Jq_inv: np.ndarray, delta_beta: np.ndarray, dfbar: np.ndarray
 ) -> np.ndarray:
-    """delta T = |Y(r, r', r_eq'', r_eq')| delta beta + |J_q^{-T}| delta f-bar, Eq. (25)."""
-    return dot(np.abs(Y_r), delta_beta) + dot(np.abs(Jq_inv.T), dfbar)
+    """delta T = |Y(r, r', r_eq'', r_eq')| delta beta + |J_q^{-T}| delta f-bar, Eq. (25).
+
+    |.| is entry by entry; the two products are written out (row i of |J_q^{-T}| is column i of
+    |J_q^{-1}|).
+    """
+    out = np.empty(Y_r.shape[0])
+    for i in range(Y_r.shape[0]):
+        a = 0.0
+        for j in range(Y_r.shape[1]):
+            a += abs(Y_r[i, j]) * delta_beta[j]
+        b = 0.0
+        for j in range(Jq_inv.shape[0]):
+            b += abs(Jq_inv[j, i]) * dfbar[j]
+        out[i] = a + b
+    return out
 
 
 @kernel
@@ -285,6 +303,12 @@ def control_torque_with_jacobians(
     dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
     sw = switching_term(s, Delta, mode)
     T = dot(Y_r, beta_hat) - dot(R, s) - dT * sw - eps * sw
-    T[:4] += f_meas  # + B f, B = [I_4, 0]^T
-    tau = dot(Jq.T, T)
+    for i in range(4):
+        T[i] += f_meas[i]  # + B f, B = [I_4, 0]^T
+    tau = np.empty(6)  # J_q^T T
+    for i in range(6):
+        acc = 0.0
+        for j in range(6):
+            acc += Jq[j, i] * T[j]
+        tau[i] = acc
     return tau, s
