@@ -186,9 +186,14 @@ def grasp_kinematics(q, lengths, geom):
     Jc = np.empty((2, 3))
     for k in range(2):
         qi = q[3 * k : 3 * k + 3]
-        A[k] = grasp_jacobian(k + 1, qi, lengths[k])
-        P[k] = object_pose_from_arm(k + 1, qi, lengths[k], geom)
-        Jc[k] = surface_jacobian(P[k])
+        Ak = grasp_jacobian(k + 1, qi, lengths[k])
+        Pk = object_pose_from_arm(k + 1, qi, lengths[k], geom)
+        Jck = surface_jacobian(Pk)
+        for r in range(3):
+            P[k, r] = Pk[r]
+            Jc[k, r] = Jck[r]
+            for c in range(3):
+                A[k, r, c] = Ak[r, c]
     return A, P, Jc
 
 
@@ -205,10 +210,17 @@ def grasp_kinematics_dot(q, qd, A, P, lengths):
     """
     Ad = np.empty((2, 3, 3))
     Jcd = np.empty((2, 3))
+    pd = np.empty(3)
     for k in range(2):
-        qdi = qd[3 * k : 3 * k + 3]
-        Ad[k] = grasp_jacobian_dot(k + 1, q[3 * k : 3 * k + 3], qdi, lengths[k])
-        Jcd[k] = surface_jacobian_dot(P[k], dot(A[k], qdi))
+        o = 3 * k
+        Adk = grasp_jacobian_dot(k + 1, q[o : o + 3], qd[o : o + 3], lengths[k])
+        for r in range(3):
+            pd[r] = A[k, r, 0] * qd[o] + A[k, r, 1] * qd[o + 1] + A[k, r, 2] * qd[o + 2]
+            for c in range(3):
+                Ad[k, r, c] = Adk[r, c]
+        Jcdk = surface_jacobian_dot(P[k], pd)
+        for r in range(3):
+            Jcd[k, r] = Jcdk[r]
     return Ad, Jcd
 
 

@@ -112,7 +112,8 @@ def kkt_assemble(M, C, G, D, drift, qd, fdist):
 def kkt_solve(K, b, tau):
     """[qdd; f] = K^{-1} (b + [tau; 0]) for the K, b of :func:`kkt_system` (kernel)."""
     rhs = b.copy()
-    rhs[0:6] += tau
+    for i in range(6):
+        rhs[i] += tau[i]
     sol = solve(K, rhs)
     return sol[0:6], sol[6:10]
 
@@ -203,8 +204,9 @@ def manifold_configuration(rp, lengths, geom, elbow_signs):
     q2, ok2 = inverse_kinematics_kernel(xe, lengths[1], elbow_signs[1])
     if not ok2:
         return q, 3
-    q[0:3] = q1
-    q[3:6] = q2
+    for j in range(3):
+        q[j] = q1[j]
+        q[3 + j] = q2[j]
     return q, 0
 
 
@@ -320,12 +322,14 @@ def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
 @kernel
 def state_rates(z, qdd, Jp, Jpd_qd):
     """zdot = [xdot, thetadot, J_p qdd + Jdot_p qd] (4,), the time derivative of r_p and r_p'."""
-    rpdd = dot(Jp, qdd) + Jpd_qd
     zdot = np.empty(4)
     zdot[0] = z[2]
     zdot[1] = z[3]
-    zdot[2] = rpdd[0]
-    zdot[3] = rpdd[1]
+    for i in range(2):
+        acc = 0.0
+        for j in range(6):
+            acc += Jp[i, j] * qdd[j]
+        zdot[2 + i] = acc + Jpd_qd[i]
     return zdot
 
 

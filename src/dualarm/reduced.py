@@ -104,10 +104,21 @@ def transformation_jacobian(q, lengths, geom):
 @kernel
 def transformation_jacobian_from_grasps(A, Jc, alpha):
     """J_q = [D; J_p] (6, 6) of (17) from :func:`dualarm.closed_chain.grasp_kinematics`."""
-    Jq = np.empty((6, 6))
-    Jq[0:4] = constraint_jacobian_from_grasps(A, Jc, alpha)
-    Jq[4:6] = motion_jacobian_from_grasps(A, alpha)
-    return Jq
+    return _stack_rows(
+        constraint_jacobian_from_grasps(A, Jc, alpha), motion_jacobian_from_grasps(A, alpha)
+    )
+
+
+@kernel
+def _stack_rows(top, bottom):
+    """[top (4, 6); bottom (2, 6)] as one (6, 6) array (entry by entry, no views)."""
+    out = np.empty((6, 6))
+    for j in range(6):
+        for i in range(4):
+            out[i, j] = top[i, j]
+        out[4, j] = bottom[0, j]
+        out[5, j] = bottom[1, j]
+    return out
 
 
 @kernel
@@ -122,10 +133,10 @@ def transformation_jacobian_dot(q, qd, lengths, geom):
 def transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha):
     """Jdot_q = [Ddot; Jdot_p] (6, 6) from :func:`dualarm.closed_chain.grasp_kinematics` and
     :func:`dualarm.closed_chain.grasp_kinematics_dot`."""
-    Jqd = np.empty((6, 6))
-    Jqd[0:4] = constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
-    Jqd[4:6] = motion_jacobian_dot_from_grasps(Ad, alpha)
-    return Jqd
+    return _stack_rows(
+        constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha),
+        motion_jacobian_dot_from_grasps(Ad, alpha),
+    )
 
 
 @kernel

@@ -158,12 +158,13 @@ def sample_state(
 @kernel
 def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
     """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
-    K = state[2]
-    b = state[3]
-    qdd, f = kkt_solve(K, b, tau)
+    qdd, f = kkt_solve(state[2], state[3], tau)
+    zr = state_rates(z, qdd, state[4][4:6], state[7][4:6])
+    fd = desired_force(t, traj)
     dz = np.empty(8)
-    dz[0:4] = state_rates(z, qdd, state[4][4:6], state[7][4:6])
-    dz[4:8] = f - desired_force(t, traj)
+    for i in range(4):
+        dz[i] = zr[i]
+        dz[4 + i] = f[i] - fd[i]
     return dz, f
 
 
