@@ -10,8 +10,10 @@ from dualarm import reduced as rd
 from dualarm.arm import arm_dynamics_kernel, arm_jacobian
 from dualarm.plant import (
     constrained_accelerations,
+    kkt_system,
     manifold_state,
     manifold_state_kernel,
+    plant_state,
     reduced_state_derivative,
 )
 from model_helpers import (
@@ -246,3 +248,51 @@ def test_constrained_accelerations_bad_input(kwargs, name):
     args.update(kwargs)
     with pytest.raises(ValueError, match=rf"\b{name}\b"):
         constrained_accelerations(**args)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    manifold_states(elbows=True),
+    vec(3, -5, 5),
+    vec(3, -5, 5),
+    vec(3, -5, 5),
+    physical_beta14(),
+)
+def test_plant_state_shares_the_kinematics_of_the_per_equation_functions(state, f1, f2, f0, beta):
+    """plant_state evaluates each arm's grasp kinematics once and builds J_q, J_q^-1, Jdot_q, the
+    KKT system (12)-(14) and f~ from it: each output equals the per-equation function evaluated
+    on its own at the same (q, qd)."""
+    q, qd, rp, rpd = state
+    signs = np.sign([q[1], q[4]])
+    z = np.concatenate([rp, rpd])
+    out = plant_state(z, f1, f2, f0, beta, LENGTHS, GEOM, signs)
+    q_, qd_, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, status = out
+    assert status == 0
+    np.testing.assert_allclose(q_, q, rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(qd_, qd, rtol=1e-13, atol=1e-13)
+    close = dict(rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(Jq, rd.transformation_jacobian(q, LENGTHS, GEOM), **close)
+    np.testing.assert_allclose(
+        Jq_inv, rd.transformation_jacobian_inverse(q, LENGTHS, GEOM), **close
+    )
+    np.testing.assert_allclose(Jqd, rd.transformation_jacobian_dot(q, qd, LENGTHS, GEOM), **close)
+    np.testing.assert_allclose(Jqd_qd[:4], cc.constraint_drift(q, qd, LENGTHS, GEOM), **close)
+    np.testing.assert_allclose(
+        Jqd_qd[4:], rd.motion_jacobian_dot(q, qd, LENGTHS, GEOM) @ qd, **close
+    )
+    for k in range(2):
+        qi, qdi = q[3 * k : 3 * k + 3], qd[3 * k : 3 * k + 3]
+        np.testing.assert_allclose(A[k], cc.grasp_jacobian(k + 1, qi, LENGTHS[k]), **close)
+        np.testing.assert_allclose(
+            Ad[k], cc.grasp_jacobian_dot(k + 1, qi, qdi, LENGTHS[k]), **close
+        )
+    fdist = cc.disturbance_torque(q, f1, f2, f0, LENGTHS, GEOM)
+    K_ref, b_ref = kkt_system(q, qd, fdist, beta, LENGTHS, GEOM)
+    np.testing.assert_allclose(K, K_ref, **close)
+    np.testing.assert_allclose(b, b_ref, rtol=1e-12, atol=1e-10)
+    # and the entries come from the textbook products, not only from the shared builders
+    A1 = cc.grasp_jacobian(1, q[:3], LENGTHS[0])
+    A2 = cc.grasp_jacobian(2, q[3:], LENGTHS[1])
+    np.testing.assert_allclose(fdist[:3], f1 + GEOM[3] * A1.T @ f0, **close)
+    np.testing.assert_allclose(fdist[3:], f2 + (1 - GEOM[3]) * A2.T @ f0, **close)
+    np.testing.assert_allclose(Jq_inv @ Jq, np.eye(6), atol=1e-10)

@@ -213,3 +213,34 @@ def test_lyapunov_bound_31(seed):
     lhs = s @ (T - Yr @ beta - F - np.concatenate([f, np.zeros(2)]))
     bound = -s @ A["R"] @ s - A["eps"] * np.abs(s).sum()
     assert lhs <= bound + 1e-9 * (1 + abs(bound))
+
+
+@pytest.mark.parametrize("mode", [SAT, SGN])
+def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(mode):
+    """The closed loop feeds the controller the kinematics of the plant state at t_k (J_q,
+    J_q^-1, Jdot_q, A_i, Adot_i); with them (33) gives the same torque as control_torque, which
+    computes them itself from the measured (q, qd)."""
+    from dualarm.plant import plant_state
+    from dualarm.reduced import generalized_coordinates
+    from dualarm.vsc import control_torque_with_jacobians
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        z = np.array([rng.uniform(-0.5, 0.5), 0.0, rng.uniform(-0.5, 0.5), rng.uniform(-1, 1)])
+        z[1] = -np.arcsin(z[0] / GEOM[2]) + rng.uniform(-0.2, 0.2)
+        f = rng.normal(size=(3, 3))
+        st_ = plant_state(z, f[0], f[1], f[2], A["beta"], LEN, GEOM, A["elbow"])
+        q, qd, _, _, Jq, Jq_inv, Jqd, _, Ag, Adg, status = st_
+        assert status == 0
+        f_meas, int_ef, t = rng.normal(size=4) * 5, rng.normal(size=4), rng.uniform(0, 8)
+        tau, s = _control(q, qd, f_meas, int_ef, t, mode)
+        rp = generalized_coordinates(q, LEN, GEOM)
+        rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
+        tau2, s2 = control_torque_with_jacobians(
+            Jq, Jq_inv, Jqd, Ag, Adg, q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas,
+            int_ef, rpd, rpd_dot, rpd_ddot, desired_force(t, A["traj"]), A["beta_hat"],
+            A["delta_beta"], A["df_arm"], A["df_obj"], LEN, GEOM, A["R"], A["eps"], A["Delta"],
+            A["Kf"], A["Kp"], mode,
+        )  # fmt: skip
+        np.testing.assert_allclose(tau2, tau, rtol=1e-12, atol=1e-9)
+        np.testing.assert_allclose(s2, s, rtol=1e-12, atol=1e-12)
