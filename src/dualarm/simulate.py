@@ -17,11 +17,15 @@ How the loop is realised (the paper leaves it open, see DESIGN §3 and the ledge
   circle (|x| >= d3), an arm cannot reach its grasp, or J_q becomes singular.
 
 Speed (issue 6): the whole loop is one compiled kernel (:func:`_closed_loop`, numba) calling the
-per-equation functions of the model; at each t_k the plant is set up once
-(:func:`sample_state`) and serves the controller, the measured force and the first RK4 stage.
-:func:`simulate_batch` runs many scenarios in one compiled call, spread over the cores
-(``prange``); each run is the same kernel on its own inputs, so it equals the single run.
-``benchmarks/`` times both.
+per-equation functions of the model. Each plant evaluation computes every arm's grasp kinematics
+once (:func:`dualarm.closed_chain.grasp_kinematics`) and builds J_q, J_q^{-1}, Jdot_q, M, C, G
+and f~ from it; at each t_k that plant state (:func:`sample_state`) also serves the controller
+(whose kinematics are the same numbers: the kinematics is known exactly), the measured force and
+the first RK4 stage. In numba every small temporary array costs an allocation and a few atomic
+reference-count updates, which cost more than the arithmetic of a 3 x 3 product; the hot
+builders are therefore written out entry by entry. :func:`simulate_batch` runs many scenarios in
+one compiled call, spread over the cores (``prange``); each run is the same kernel on its own
+inputs, so it equals the single run. ``benchmarks/`` times both.
 """
 
 from __future__ import annotations
