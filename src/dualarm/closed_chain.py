@@ -35,13 +35,20 @@ __all__ = [
     "surface_constraint",
     "surface_jacobian",
     "surface_jacobian_dot",
+    "grasp_kinematics",
+    "grasp_kinematics_dot",
     "constraints",
     "constraint_jacobian",
+    "constraint_jacobian_from_grasps",
     "constraint_jacobian_dot",
+    "constraint_jacobian_dot_from_grasps",
     "constraint_drift",
     "chain_dynamics",
+    "chain_dynamics_from_grasps",
     "disturbance_torque",
+    "disturbance_torque_from_grasps",
     "chain_regressor",
+    "chain_regressor_from_grasps",
     "internal_force",
 ]
 
@@ -94,16 +101,12 @@ def object_pose_from_arm(i, qi, Li, geom):
 
     Robot 1: p = [x_e1 - d1, y_e1, theta_1]; robot 2: p = [d2 - x_e2, y_e2, -theta_2].
     """
-    x = forward_kinematics(qi, Li)
-    p = np.zeros(3)
+    p = forward_kinematics(qi, Li)  # x^i, turned into p in place
     if i == 1:
-        p[0] = x[0] - geom[0]
-        p[1] = x[1]
-        p[2] = x[2]
+        p[0] = p[0] - geom[0]
     else:
-        p[0] = geom[1] - x[0]
-        p[1] = x[1]
-        p[2] = -x[2]
+        p[0] = geom[1] - p[0]
+        p[2] = -p[2]
     return p
 
 
@@ -162,6 +165,66 @@ def surface_jacobian_dot(p, pd):
 
 
 @kernel
+def grasp_kinematics(q, lengths, geom):
+    """Each robot's grasp at q, the position-level pieces of (5), (9), (13), (17), stacked over
+    robot i = 1, 2 (index i - 1).
+
+    Computed once per state and shared by D, J_p, J_q, J_q^{-1}, M, G and f~ (the ``*_from_grasps``
+    functions), so that every arm's Jacobian and forward kinematics is evaluated once.
+
+    Returns
+    -------
+    A : ndarray (2, 3, 3)
+        Grasp Jacobians A_i = L_i J_i (5).
+    P : ndarray (2, 3)
+        The object pose Phi_i(q_i) seen through robot i's grasp (5).
+    Jc : ndarray (2, 3)
+        J_c(Phi_i), the circle's gradient at that pose (9).
+    """
+    A = np.empty((2, 3, 3))
+    P = np.empty((2, 3))
+    Jc = np.empty((2, 3))
+    for k in range(2):
+        qi = q[3 * k : 3 * k + 3]
+        Ak = grasp_jacobian(k + 1, qi, lengths[k])
+        Pk = object_pose_from_arm(k + 1, qi, lengths[k], geom)
+        Jck = surface_jacobian(Pk)
+        for r in range(3):
+            P[k, r] = Pk[r]
+            Jc[k, r] = Jck[r]
+            for c in range(3):
+                A[k, r, c] = Ak[r, c]
+    return A, P, Jc
+
+
+@kernel
+def grasp_kinematics_dot(q, qd, A, P, lengths):
+    """The rate-level pieces at (q, qd), given :func:`grasp_kinematics` (A, P) at q.
+
+    Returns
+    -------
+    Ad : ndarray (2, 3, 3)
+        Adot_i = L_i Jdot_i (5).
+    Jcd : ndarray (2, 3)
+        dJ_c/dt at Phi_i along the object velocity pd_i = A_i qd_i.
+    """
+    Ad = np.empty((2, 3, 3))
+    Jcd = np.empty((2, 3))
+    pd = np.empty(3)
+    for k in range(2):
+        o = 3 * k
+        Adk = grasp_jacobian_dot(k + 1, q[o : o + 3], qd[o : o + 3], lengths[k])
+        for r in range(3):
+            pd[r] = A[k, r, 0] * qd[o] + A[k, r, 1] * qd[o + 1] + A[k, r, 2] * qd[o + 2]
+            for c in range(3):
+                Ad[k, r, c] = Adk[r, c]
+        Jcdk = surface_jacobian_dot(P[k], pd)
+        for r in range(3):
+            Jcd[k, r] = Jcdk[r]
+    return Ad, Jcd
+
+
+@kernel
 def constraints(q, lengths, geom):
     """Phi(q) (4,) = [Phi_1(q_1) - Phi_2(q_2); alpha Phi_0(Phi_1) + (1 - alpha) Phi_0(Phi_2)],
     Eq. (14)."""
@@ -180,46 +243,60 @@ def constraint_jacobian(q, lengths, geom):
 
     D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]]. The paper writes J_c(p)
     in both blocks; taking J_c at each robot's own estimate Phi_i makes D the exact Jacobian of
-    (14) everywhere, and the two agree on the constraint manifold.
+    (14) everywhere, and the two agree on the constraint manifold. Assembled by
+    :func:`constraint_jacobian_from_grasps` from :func:`grasp_kinematics`.
     """
-    alpha = geom[3]
-    q1 = q[0:3]
-    q2 = q[3:6]
-    A1 = grasp_jacobian(1, q1, lengths[0])
-    A2 = grasp_jacobian(2, q2, lengths[1])
-    Jc1 = surface_jacobian(object_pose_from_arm(1, q1, lengths[0], geom))
-    Jc2 = surface_jacobian(object_pose_from_arm(2, q2, lengths[1], geom))
-    D = np.zeros((4, 6))
-    D[0:3, 0:3] = A1
-    D[0:3, 3:6] = -A2
-    D[3, 0:3] = alpha * dot(Jc1, A1)
-    D[3, 3:6] = (1.0 - alpha) * dot(Jc2, A2)
+    A, _, Jc = grasp_kinematics(q, lengths, geom)
+    return constraint_jacobian_from_grasps(A, Jc, geom[3])
+
+
+@kernel
+def constraint_jacobian_from_grasps(A, Jc, alpha):
+    """D (4, 6) of (13) from the grasp Jacobians A_i and J_c(Phi_i) of :func:`grasp_kinematics`.
+
+    D = [[A_1, -A_2], [alpha J_c(Phi_1) A_1, (1 - alpha) J_c(Phi_2) A_2]], written out column by
+    column (one allocation: this runs four times per control period).
+    """
+    D = np.empty((4, 6))
+    for k in range(2):
+        sign = 1.0 if k == 0 else -1.0
+        w = alpha if k == 0 else 1.0 - alpha
+        for j in range(3):
+            col = 3 * k + j
+            for r in range(3):
+                D[r, col] = sign * A[k, r, j]
+            D[3, col] = w * (Jc[k, 0] * A[k, 0, j] + Jc[k, 1] * A[k, 1, j] + Jc[k, 2] * A[k, 2, j])
     return D
 
 
 @kernel
 def constraint_jacobian_dot(q, qd, lengths, geom):
-    """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13))."""
-    alpha = geom[3]
-    q1 = q[0:3]
-    q2 = q[3:6]
-    qd1 = qd[0:3]
-    qd2 = qd[3:6]
-    A1 = grasp_jacobian(1, q1, lengths[0])
-    A2 = grasp_jacobian(2, q2, lengths[1])
-    A1d = grasp_jacobian_dot(1, q1, qd1, lengths[0])
-    A2d = grasp_jacobian_dot(2, q2, qd2, lengths[1])
-    p1 = object_pose_from_arm(1, q1, lengths[0], geom)
-    p2 = object_pose_from_arm(2, q2, lengths[1], geom)
-    Jc1 = surface_jacobian(p1)
-    Jc2 = surface_jacobian(p2)
-    Jc1d = surface_jacobian_dot(p1, dot(A1, qd1))
-    Jc2d = surface_jacobian_dot(p2, dot(A2, qd2))
-    Dd = np.zeros((4, 6))
-    Dd[0:3, 0:3] = A1d
-    Dd[0:3, 3:6] = -A2d
-    Dd[3, 0:3] = alpha * (dot(Jc1d, A1) + dot(Jc1, A1d))
-    Dd[3, 3:6] = (1.0 - alpha) * (dot(Jc2d, A2) + dot(Jc2, A2d))
+    """Ddot(q, qd) = dD/dt (4, 6) along qd (derivative of (13)); assembled by
+    :func:`constraint_jacobian_dot_from_grasps`."""
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, geom[3])
+
+
+@kernel
+def constraint_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha):
+    """Ddot (4, 6), the time derivative of (13), from :func:`grasp_kinematics` and
+    :func:`grasp_kinematics_dot`.
+
+    Ddot = [[Adot_1, -Adot_2], [alpha (Jdot_c1 A_1 + J_c1 Adot_1), (1 - alpha) (Jdot_c2 A_2 +
+    J_c2 Adot_2)]], written out column by column like :func:`constraint_jacobian_from_grasps`.
+    """
+    Dd = np.empty((4, 6))
+    for k in range(2):
+        sign = 1.0 if k == 0 else -1.0
+        w = alpha if k == 0 else 1.0 - alpha
+        for j in range(3):
+            col = 3 * k + j
+            for r in range(3):
+                Dd[r, col] = sign * Ad[k, r, j]
+            JcdA = Jcd[k, 0] * A[k, 0, j] + Jcd[k, 1] * A[k, 1, j] + Jcd[k, 2] * A[k, 2, j]
+            JcAd = Jc[k, 0] * Ad[k, 0, j] + Jc[k, 1] * Ad[k, 1, j] + Jc[k, 2] * Ad[k, 2, j]
+            Dd[3, col] = w * (JcdA + JcAd)
     return Dd
 
 
@@ -235,26 +312,49 @@ def chain_dynamics(q, qd, beta, lengths, geom):
 
     M = blockdiag(M_1 + alpha A_1^T M_0 A_1, M_2 + (1 - alpha) A_2^T M_0 A_2),
     C = blockdiag(C_1 + alpha A_1^T M_0 Adot_1, C_2 + (1 - alpha) A_2^T M_0 Adot_2)  (C_0 = 0),
-    G = [G_1 + alpha A_1^T G_0; G_2 + (1 - alpha) A_2^T G_0].
+    G = [G_1 + alpha A_1^T G_0; G_2 + (1 - alpha) A_2^T G_0]; see
+    :func:`chain_dynamics_from_grasps`.
+    """
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom)
+
+
+@kernel
+def chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom):
+    """M, C, G of (13) given the grasp Jacobians A_i and Adot_i (:func:`grasp_kinematics`,
+    :func:`grasp_kinematics_dot`); the arms' own M_i, C_i, G_i are (34).
+
+    Block i: M_i + w_i A_i^T M_0 A_i, C_i + w_i A_i^T M_0 Adot_i and G_i + w_i A_i^T G_0, with
+    w_1 = alpha, w_2 = 1 - alpha; the products are written out entry by entry (the same sums,
+    in the same order, as ``(A_i.T @ M_0) @ A_i``), to allocate nothing per entry.
     """
     alpha = geom[3]
     g = geom[4]
     M0, G0 = object_dynamics(beta[0:2], g)
     M = np.zeros((6, 6))
     C = np.zeros((6, 6))
-    G = np.zeros(6)
+    G = np.empty(6)
     for k in range(2):
-        i = k + 1
-        w = alpha if i == 1 else 1.0 - alpha
-        qi = q[3 * k : 3 * k + 3]
-        qdi = qd[3 * k : 3 * k + 3]
-        Mi, Ci, Gi = arm_dynamics_kernel(qi, qdi, beta[2 + 6 * k : 8 + 6 * k], lengths[k], g)
-        Ai = grasp_jacobian(i, qi, lengths[k])
-        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        AtM0 = dot(Ai.T, M0)
-        M[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Mi + w * dot(AtM0, Ai)
-        C[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = Ci + w * dot(AtM0, Aid)
-        G[3 * k : 3 * k + 3] = Gi + w * dot(Ai.T, G0)
+        w = alpha if k == 0 else 1.0 - alpha
+        o = 3 * k
+        Mi, Ci, Gi = arm_dynamics_kernel(
+            q[o : o + 3], qd[o : o + 3], beta[2 + 6 * k : 8 + 6 * k], lengths[k], g
+        )
+        AtM0 = dot(A[k].T, M0)
+        for r in range(3):
+            for c in range(3):
+                m = 0.0
+                cc = 0.0
+                for j in range(3):
+                    m += AtM0[r, j] * A[k, j, c]
+                    cc += AtM0[r, j] * Ad[k, j, c]
+                M[o + r, o + c] = Mi[r, c] + w * m
+                C[o + r, o + c] = Ci[r, c] + w * cc
+            gr = 0.0
+            for j in range(3):
+                gr += A[k, j, r] * G0[j]
+            G[o + r] = Gi[r] + w * gr
     return M, C, G
 
 
@@ -262,12 +362,20 @@ def chain_dynamics(q, qd, beta, lengths, geom):
 def disturbance_torque(q, f1, f2, f0, lengths, geom):
     """Joint-space disturbance f~(q, t) = [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0],
     Eq. (13). f1, f2 (3,) act on the joints of robots 1, 2; f0 (3,) on the object."""
-    alpha = geom[3]
-    A1 = grasp_jacobian(1, q[0:3], lengths[0])
-    A2 = grasp_jacobian(2, q[3:6], lengths[1])
-    out = np.zeros(6)
-    out[0:3] = f1 + alpha * dot(A1.T, f0)
-    out[3:6] = f2 + (1.0 - alpha) * dot(A2.T, f0)
+    A, _, _ = grasp_kinematics(q, lengths, geom)
+    return disturbance_torque_from_grasps(A, f1, f2, f0, geom[3])
+
+
+@kernel
+def disturbance_torque_from_grasps(A, f1, f2, f0, alpha):
+    """f~(q, t) of (13) given the grasp Jacobians A (2, 3, 3) of :func:`grasp_kinematics`:
+    [f~_1 + alpha A_1^T f~_0; f~_2 + (1 - alpha) A_2^T f~_0], written out entry by entry."""
+    out = np.empty(6)
+    for r in range(3):
+        a1 = A[0, 0, r] * f0[0] + A[0, 1, r] * f0[1] + A[0, 2, r] * f0[2]
+        a2 = A[1, 0, r] * f0[0] + A[1, 1, r] * f0[1] + A[1, 2, r] * f0[2]
+        out[r] = f1[r] + alpha * a1
+        out[3 + r] = f2[r] + (1.0 - alpha) * a2
     return out
 
 
@@ -276,23 +384,45 @@ def chain_regressor(q, qd, qdd_eq, qd_eq, lengths, geom):
     """Y (6, 14) with M qdd_eq + C(q, qd) qd_eq + G = Y beta, Eqs. (15)-(16).
 
     Y = [[alpha A_1^T Y_0(pdd_1eq), Y_1, 0], [(1 - alpha) A_2^T Y_0(pdd_2eq), 0, Y_2]] with
-    pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq (Adot_i along the actual rates).
+    pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq (Adot_i along the actual rates); see
+    :func:`chain_regressor_from_grasps`.
     """
+    A, P, _ = grasp_kinematics(q, lengths, geom)
+    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    return chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom)
+
+
+@kernel
+def chain_regressor_from_grasps(q, qd, A, Ad, qdd_eq, qd_eq, lengths, geom):
+    """Y (6, 14) of (15)-(16) given A_i and Adot_i (:func:`grasp_kinematics`,
+    :func:`grasp_kinematics_dot`)."""
     alpha = geom[3]
     g = geom[4]
     Y = np.zeros((6, 14))
+    pdd_eq = np.empty(3)
     for k in range(2):
-        i = k + 1
-        w = alpha if i == 1 else 1.0 - alpha
-        qi = q[3 * k : 3 * k + 3]
-        qdi = qd[3 * k : 3 * k + 3]
-        ai = qdd_eq[3 * k : 3 * k + 3]
-        vi = qd_eq[3 * k : 3 * k + 3]
-        Ai = grasp_jacobian(i, qi, lengths[k])
-        Aid = grasp_jacobian_dot(i, qi, qdi, lengths[k])
-        pdd_eq = dot(Ai, ai) + dot(Aid, vi)
-        Y[3 * k : 3 * k + 3, 0:2] = w * dot(Ai.T, object_regressor(pdd_eq, g))
-        Y[3 * k : 3 * k + 3, 2 + 6 * k : 8 + 6 * k] = arm_regressor(qi, qdi, ai, vi, lengths[k], g)
+        w = alpha if k == 0 else 1.0 - alpha
+        o = 3 * k
+        for r in range(3):  # pdd_ieq = A_i qdd_ieq + Adot_i qd_ieq
+            a = 0.0
+            v = 0.0
+            for j in range(3):
+                a += A[k, r, j] * qdd_eq[o + j]
+                v += Ad[k, r, j] * qd_eq[o + j]
+            pdd_eq[r] = a + v
+        Y0 = object_regressor(pdd_eq, g)
+        for r in range(3):  # w_i A_i^T Y_0
+            for c in range(2):
+                acc = 0.0
+                for j in range(3):
+                    acc += A[k, j, r] * Y0[j, c]
+                Y[o + r, c] = w * acc
+        Yi = arm_regressor(
+            q[o : o + 3], qd[o : o + 3], qdd_eq[o : o + 3], qd_eq[o : o + 3], lengths[k], g
+        )
+        for r in range(3):
+            for c in range(6):
+                Y[o + r, 2 + 6 * k + c] = Yi[r, c]
     return Y
 
 
