@@ -51,11 +51,25 @@ if JIT_ENABLED:
     _numba.config.CACHE_DIR = str(CACHE_DIR)
 
 
-def kernel(fn: F) -> F:
-    """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it."""
-    if not JIT_ENABLED:
-        return fn
-    return _numba.njit(cache=True)(fn)  # type: ignore[return-value]
+def kernel(fn: F | None = None, *, inline: bool = True):
+    """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it.
+
+    ``@kernel`` functions are inlined into their compiled callers at numba's IR level
+    (``inline="always"``): a small function that allocates its result then costs no call and no
+    reference counting of its array arguments, which in numba cost more than the arithmetic of a
+    3 x 3 product. The few large kernels that several others call (the plant state, the
+    controller, the loop itself) are ``@kernel(inline=False)``: inlining those too would multiply
+    the compile time and memory (measured: 5 min and 4.5 GB instead of about 1 min). Called from
+    Python, both kinds are ordinary compiled functions.
+    """
+
+    def wrap(f: F) -> F:
+        if not JIT_ENABLED:
+            return f
+        opts = {"cache": True, "inline": "always"} if inline else {"cache": True}
+        return _numba.njit(**opts)(f)  # type: ignore[return-value]
+
+    return wrap if fn is None else wrap(fn)
 
 
 def parallel_kernel(fn: F) -> F:

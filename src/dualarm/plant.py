@@ -118,7 +118,7 @@ def kkt_solve(K, b, tau):
     return sol[0:6], sol[6:10]
 
 
-@kernel
+@kernel(inline=False)
 def constrained_accelerations_kernel(q, qd, tau, fdist, beta, lengths, geom):
     """Joint accelerations and constraint forces from the KKT form of (12)-(14) (kernel).
 
@@ -275,7 +275,7 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
     return q, qd
 
 
-@kernel
+@kernel(inline=False)
 def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
     """Everything :func:`reduced_state_derivative` needs at z that does not depend on the torque.
 
@@ -333,7 +333,7 @@ def state_rates(z, qdd, Jp, Jpd_qd):
     return zdot
 
 
-@kernel
+@kernel(inline=False)
 def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_signs):
     """Time derivative of the plant state z = [x, theta, xdot, thetadot] (kernel).
 

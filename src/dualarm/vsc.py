@@ -177,7 +177,7 @@ def uncertainty_bound(
     return out
 
 
-@kernel
+@kernel(inline=False)
 def control_torque(
     q: np.ndarray,
     qd: np.ndarray,
@@ -257,7 +257,7 @@ def control_torque(
     )
 
 
-@kernel
+@kernel(inline=False)
 def control_torque_with_jacobians(
     Jq: np.ndarray,
     Jq_inv: np.ndarray,
