@@ -142,7 +142,7 @@ def jq_condition(Jq: np.ndarray, Jinv: np.ndarray) -> float:
     return c if np.isfinite(c) else np.inf
 
 
-@kernel(inline=False)
+@kernel
 def sample_state(
     t: float,
     z: np.ndarray,
@@ -159,7 +159,7 @@ def sample_state(
     return plant_state(z[0:4], f1, f2, f0, beta, lengths, geom, elbow)
 
 
-@kernel(inline=False)
+@kernel
 def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
     """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
     qdd, f = kkt_solve(state[2], state[3], tau)
@@ -172,7 +172,7 @@ def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarr
     return dz, f
 
 
-@kernel(inline=False)
+@kernel
 def plant_rates(
     t: float,
     z: np.ndarray,
@@ -206,7 +206,7 @@ def plant_rates(
     return dz, f, 0
 
 
-@kernel(inline=False)
+@kernel
 def _rk4_interval(
     t: float,
     z: np.ndarray,
