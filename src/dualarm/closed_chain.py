@@ -341,14 +341,14 @@ def chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom):
         Mi, Ci, Gi = arm_dynamics_kernel(
             q[o : o + 3], qd[o : o + 3], beta[2 + 6 * k : 8 + 6 * k], lengths[k], g
         )
-        AtM0 = dot(A[k].T, M0)
         for r in range(3):
+            # row r of A_i^T M_0
+            t0 = A[k, 0, r] * M0[0, 0] + A[k, 1, r] * M0[1, 0] + A[k, 2, r] * M0[2, 0]
+            t1 = A[k, 0, r] * M0[0, 1] + A[k, 1, r] * M0[1, 1] + A[k, 2, r] * M0[2, 1]
+            t2 = A[k, 0, r] * M0[0, 2] + A[k, 1, r] * M0[1, 2] + A[k, 2, r] * M0[2, 2]
             for c in range(3):
-                m = 0.0
-                cc = 0.0
-                for j in range(3):
-                    m += AtM0[r, j] * A[k, j, c]
-                    cc += AtM0[r, j] * Ad[k, j, c]
+                m = t0 * A[k, 0, c] + t1 * A[k, 1, c] + t2 * A[k, 2, c]
+                cc = t0 * Ad[k, 0, c] + t1 * Ad[k, 1, c] + t2 * Ad[k, 2, c]
                 M[o + r, o + c] = Mi[r, c] + w * m
                 C[o + r, o + c] = Ci[r, c] + w * cc
             gr = 0.0

@@ -159,17 +159,17 @@ def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
     A_i^{-1} = J_i^{-1} L_i (L_i^{-1} = L_i). Singular only where an arm Jacobian is singular or
     cbar_y = 0.
     """
-    cbar = alpha * Jc[0] + (1.0 - alpha) * Jc[1]
-    dJc = alpha * (1.0 - alpha) * (Jc[0] - Jc[1])
+    cbar_x = alpha * Jc[0, 0] + (1.0 - alpha) * Jc[1, 0]
+    cbar_y = alpha * Jc[0, 1] + (1.0 - alpha) * Jc[1, 1]
+    aa = alpha * (1.0 - alpha)
     # W (3, 6): w = W r-dot
     W = np.zeros((3, 6))
     W[0, 4] = 1.0
     W[2, 5] = 1.0
-    W[1, 0] = -dJc[0] / cbar[1]
-    W[1, 1] = -dJc[1] / cbar[1]
-    W[1, 2] = -dJc[2] / cbar[1]
-    W[1, 3] = 1.0 / cbar[1]
-    W[1, 4] = -cbar[0] / cbar[1]
+    for j in range(3):  # the entries alpha (1 - alpha) (J_c1 - J_c2)_j of row 4, over cbar_y
+        W[1, j] = -(aa * (Jc[0, j] - Jc[1, j])) / cbar_y
+    W[1, 3] = 1.0 / cbar_y
+    W[1, 4] = -cbar_x / cbar_y
     # q-dot_i = A_i^{-1} B_i r-dot with B_1 = W + (1 - alpha) U, B_2 = W - alpha U, U = [I_3, 0]
     Jinv = np.empty((6, 6))
     for k in range(2):

@@ -122,10 +122,12 @@ def disturbance_forces(t: float, dist: np.ndarray):
     phase 0 (3)], see :func:`scenario_arrays`.
     """
     w = dist[6]
-    f1 = dist[0:3] * np.sin(w * t + dist[7:10])
-    f2 = dist[0:3] * np.sin(w * t + dist[10:13])
-    f0 = dist[3:6] * np.sin(w * t + dist[13:16])
-    return f1, f2, f0
+    F = np.empty((3, 3))  # rows f~_1, f~_2, f~_0
+    for j in range(3):
+        F[0, j] = dist[j] * np.sin(w * t + dist[7 + j])
+        F[1, j] = dist[j] * np.sin(w * t + dist[10 + j])
+        F[2, j] = dist[3 + j] * np.sin(w * t + dist[13 + j])
+    return F[0], F[1], F[2]
 
 
 @kernel
@@ -136,10 +138,27 @@ def jq_condition(Jq: np.ndarray, Jinv: np.ndarray) -> float:
     which the controller needs anyway, instead of an SVD; it lies within a factor 6 of the
     2-norm condition number of a 6 x 6 matrix, and is inf where J_q is exactly singular.
     """
-    n1 = np.max(np.sum(np.abs(Jq), axis=0))
-    n2 = np.max(np.sum(np.abs(Jinv), axis=0))
+    n1 = 0.0
+    n2 = 0.0
+    for j in range(6):  # the largest column sum of |J_q| and of |J_q^{-1}|
+        a = 0.0
+        b = 0.0
+        for i in range(6):
+            a += abs(Jq[i, j])
+            b += abs(Jinv[i, j])
+        n1 = max(n1, a)
+        n2 = max(n2, b)
     c = n1 * n2
     return c if np.isfinite(c) else np.inf
+
+
+@kernel
+def all_finite(a: np.ndarray) -> bool:
+    """True when every entry of the 1-D array ``a`` is finite (the loop's divergence test)."""
+    for i in range(a.shape[0]):
+        if not np.isfinite(a[i]):
+            return False
+    return True
 
 
 @kernel
@@ -338,7 +357,7 @@ def _closed_loop(
         row[33:39] = tau
         row[39:43] = z[4:8]
         row[43] = np.sqrt(np.sum(constraints(q, lengths, geom) ** 2))
-        if not np.all(np.isfinite(row[:44])):
+        if not all_finite(row):
             return k + 1, 1
         if k == n - 1:
             break
@@ -346,7 +365,7 @@ def _closed_loop(
         z, st = _rk4_interval(t, z, k1, tau, Ts, substeps, beta, lengths, geom, elbow, dist, traj)
         if st != 0:
             return k + 1, 3 if st == 1 else 4
-        if not np.all(np.isfinite(z)):
+        if not all_finite(z):
             return k + 1, 1
         if abs(z[0]) >= d3:
             return k + 1, 3
@@ -355,9 +374,9 @@ def _closed_loop(
         if st != 0:
             return k + 1, 3 if st == 1 else 4
         _, f_meas = sample_rates(t + Ts, z, tau, state, traj)
-        if not np.all(np.isfinite(f_meas)):
+        if not all_finite(f_meas):
             return k + 1, 1
-        if np.max(np.abs(f_meas)) > force_limit:
+        if max(abs(f_meas[0]), abs(f_meas[1]), abs(f_meas[2]), abs(f_meas[3])) > force_limit:
             return k + 1, 2
     return n, 0
 
