@@ -341,24 +341,29 @@ def _closed_loop(
             Kp,
             mode,
         )
-        row = out[k]
-        row[0] = t
-        row[1:7] = q
-        row[7:13] = qd
-        row[13] = z[0]
-        row[14] = np.sqrt(max(d3 * d3 - z[0] * z[0], 0.0))
-        row[15] = z[1]
-        row[16] = rpd[0]
-        row[17] = np.sqrt(d3 * d3 - rpd[0] * rpd[0])
-        row[18] = rpd[1]
-        row[19:23] = f_meas
-        row[23:27] = fd
-        row[27:33] = s
-        row[33:39] = tau
-        row[39:43] = z[4:8]
-        row[43] = np.sqrt(np.sum(constraints(q, lengths, geom) ** 2))
-        if not all_finite(row):
-            return k + 1, 1
+        # row k of out, entry by entry: a view out[k] would update the reference count of the
+        # whole buffer, which in a batch the threads share
+        out[k, 0] = t
+        for j in range(6):
+            out[k, 1 + j] = q[j]
+            out[k, 7 + j] = qd[j]
+            out[k, 27 + j] = s[j]
+            out[k, 33 + j] = tau[j]
+        out[k, 13] = z[0]
+        out[k, 14] = np.sqrt(max(d3 * d3 - z[0] * z[0], 0.0))
+        out[k, 15] = z[1]
+        out[k, 16] = rpd[0]
+        out[k, 17] = np.sqrt(d3 * d3 - rpd[0] * rpd[0])
+        out[k, 18] = rpd[1]
+        for j in range(4):
+            out[k, 19 + j] = f_meas[j]
+            out[k, 23 + j] = fd[j]
+            out[k, 39 + j] = z[4 + j]
+        phi = constraints(q, lengths, geom)
+        out[k, 43] = np.sqrt(phi[0] ** 2 + phi[1] ** 2 + phi[2] ** 2 + phi[3] ** 2)
+        for j in range(ROW_WIDTH):
+            if not np.isfinite(out[k, j]):
+                return k + 1, 1
         if k == n - 1:
             break
         k1, _ = sample_rates(t, z, tau, state, traj)
@@ -549,12 +554,12 @@ def _closed_loop_batch(
 
     Each run is exactly the single-run kernel on its own inputs, so a batch reproduces the single
     runs bit for bit; the runs are spread over the cores by numba's threading layer. Each run
-    works on private copies of its inputs and its own output buffer: views into the shared batch
-    arrays would share one reference count between the threads, and the atomic updates of a
-    count that two cores keep taking from each other serialise the runs.
+    works on private copies of its inputs, and :func:`_closed_loop` writes its rows of the shared
+    output entry by entry: views into the shared batch arrays would share one reference count
+    between the threads, and the atomic updates of a count that two cores keep taking from each
+    other serialise the runs (the one view ``out[b]`` per run costs two such updates in all).
     """
     for b in prange(z0.shape[0]):
-        o = np.zeros((n, out.shape[2]))
         r, st = _closed_loop(
             z0[b].copy(),
             n,
@@ -577,9 +582,8 @@ def _closed_loop_batch(
             Kp[b].copy(),
             mode[b],
             force_limit[b],
-            o,
+            out[b],
         )
-        out[b, :r] = o[:r]
         rows[b] = r
         status[b] = st
 
