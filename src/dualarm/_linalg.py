@@ -42,7 +42,7 @@ except ImportError:  # pragma: no cover
 
 if _overload is not None:
 
-    @_overload(dot, jit_options={"cache": True}, inline="always")
+    @_overload(dot, jit_options={"cache": True})
     def _dot_impl(a, b):
         if not (isinstance(a, _types.Array) and isinstance(b, _types.Array)):
             return None
@@ -105,7 +105,7 @@ if _overload is not None:
             return vv
         return None
 
-    @_overload(solve, jit_options={"cache": True}, inline="always")
+    @_overload(solve, jit_options={"cache": True})
     def _solve_impl(a, b):
         if not (isinstance(a, _types.Array) and a.ndim == 2):
             return None
@@ -159,7 +159,7 @@ if _overload is not None:
 
         return lu_solve
 
-    @_overload(inv, jit_options={"cache": True}, inline="always")
+    @_overload(inv, jit_options={"cache": True})
     def _inv_impl(a):
         if not (isinstance(a, _types.Array) and a.ndim == 2):
             return None
