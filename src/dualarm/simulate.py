@@ -245,22 +245,24 @@ def _rk4_interval(
     ``k1`` is the rate at (t, z), which the loop already has (:func:`sample_rates`).
     """
     h = Ts / substeps
+    ks = np.empty((4, z.shape[0]))  # the stage rates k1 .. k4
     for j in range(substeps):
         tj = t + j * h
-        st1 = 0
-        if j > 0:
-            k1, _, st1 = plant_rates(tj, z, tau, beta, lengths, geom, elbow, dist, traj)
-        k2, _, st2 = plant_rates(
-            tj + 0.5 * h, z + 0.5 * h * k1, tau, beta, lengths, geom, elbow, dist, traj
-        )
-        k3, _, st3 = plant_rates(
-            tj + 0.5 * h, z + 0.5 * h * k2, tau, beta, lengths, geom, elbow, dist, traj
-        )
-        k4, _, st4 = plant_rates(tj + h, z + h * k3, tau, beta, lengths, geom, elbow, dist, traj)
-        status = max(st1, st2, st3, st4)
+        status = 0
+        for i in range(4):
+            if i == 0 and j == 0:
+                ks[0] = k1
+                continue
+            # stage i at t_j + c_i h, z + c_i h k_{i-1}, c = (0, 1/2, 1/2, 1); one call site, so
+            # that the compiled plant is inlined once
+            c = 0.0 if i == 0 else (0.5 if i < 3 else 1.0)
+            zs = z if i == 0 else z + c * h * ks[i - 1]
+            ki, _, st = plant_rates(tj + c * h, zs, tau, beta, lengths, geom, elbow, dist, traj)
+            ks[i] = ki
+            status = max(status, st)
         if status != 0:
             return z, status
-        z = z + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        z = z + (h / 6.0) * (ks[0] + 2.0 * ks[1] + 2.0 * ks[2] + ks[3])
     return z, 0
 
 
@@ -296,18 +298,26 @@ def _closed_loop(
     status).
 
     At each t_k the plant is set up once (:func:`sample_state`: manifold state, KKT system) and
-    used three times: for the controller's (q, q'), for the force measured at t_k (under the
-    previous torque) and for the first RK4 stage (under the new torque).
+    used three times: for the force measured at t_k (under the previous torque), for the
+    controller's (q, q') and kinematics, and for the first RK4 stage (under the new torque).
     """
     d3 = geom[2]
     z = z0.copy()
     f_meas = desired_force(0.0, traj)
-    state = sample_state(0.0, z, beta, lengths, geom, elbow, dist)
+    tau = np.zeros(6)
+    t_end = 0.0  # the instant the previous hold interval ended (t_{k-1} + Ts)
     for k in range(n):
         t = k * Ts
+        state = sample_state(t_end, z, beta, lengths, geom, elbow, dist)
         q, qd, _, _, Jq, Jq_inv, Jqd, _, A, Ad, st = state
         if st != 0:
             return k, 3 if st == 1 else 4
+        if k > 0:  # the force the sensor reads at t_k: the plant's under the previous torque
+            _, f_meas = sample_rates(t_end, z, tau, state, traj)
+            if not all_finite(f_meas):
+                return k, 1
+            if max(abs(f_meas[0]), abs(f_meas[1]), abs(f_meas[2]), abs(f_meas[3])) > force_limit:
+                return k, 2
         if jq_condition(Jq, Jq_inv) > 1e8:
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
@@ -374,15 +384,7 @@ def _closed_loop(
             return k + 1, 1
         if abs(z[0]) >= d3:
             return k + 1, 3
-        state = sample_state(t + Ts, z, beta, lengths, geom, elbow, dist)
-        st = state[10]
-        if st != 0:
-            return k + 1, 3 if st == 1 else 4
-        _, f_meas = sample_rates(t + Ts, z, tau, state, traj)
-        if not all_finite(f_meas):
-            return k + 1, 1
-        if max(abs(f_meas[0]), abs(f_meas[1]), abs(f_meas[2]), abs(f_meas[3])) > force_limit:
-            return k + 1, 2
+        t_end = t + Ts
     return n, 0
 
 
