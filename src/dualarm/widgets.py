@@ -40,6 +40,7 @@ import io
 import math
 import time
 from dataclasses import dataclass, field, replace
+from typing import Generic, TypeVar
 
 import ipywidgets as w
 import numpy as np
@@ -376,7 +377,124 @@ def _slider(spec: SliderSpec, value: float):
     )
 
 
-class GainExplorer(w.VBox):
+#: What one explorer update produces (:class:`ExplorerOutput` or :class:`ReachingOutput`).
+_Out = TypeVar("_Out")
+
+
+class _SliderExplorer(w.VBox, Generic[_Out]):
+    """The part the explorers share: released-only sliders, a status line, one image replaced
+    in place, a reset button. A subclass sets its sliders and base values, lays out its
+    controls (:meth:`_controls`) and says what an update computes (:meth:`_compute`) and how a
+    set of values is checked before the sliders move (:meth:`_check`).
+    """
+
+    def __init__(
+        self,
+        base_scenario: Scenario,
+        base: dict,
+        sliders: dict,
+        reset_button: w.Button,
+        image_max_width: str,
+        css_class: str,
+        run: bool,
+    ):
+        self.base_scenario = base_scenario
+        self.base = base
+        self.sliders = sliders
+        self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width=image_max_width))
+        self.status = w.HTML(value="<i>not run yet</i>")
+        self.reset_button = reset_button
+        self.last: _Out | None = None
+        self._hold = False
+        for s in self.sliders.values():
+            s.observe(self._on_change, names="value")
+        self.reset_button.on_click(lambda _b: self.reset())
+        super().__init__([self._controls(), self.status, self.image])
+        self.add_class(css_class)
+        if run:
+            self.update()
+
+    def _controls(self) -> w.Box:
+        """The sliders and the reset button, laid out."""
+        raise NotImplementedError
+
+    def _compute(self, values: dict) -> _Out:
+        """One update's output for the slider ``values``."""
+        raise NotImplementedError
+
+    def _check(self, values: dict) -> None:
+        """Raise for ``values`` that :meth:`set_values` must refuse (default: accept all)."""
+
+    def values(self) -> dict:
+        """The current slider values.
+
+        Returns
+        -------
+        dict
+            Slider key -> value (float).
+        """
+        return {k: float(s.value) for k, s in self.sliders.items()}
+
+    def set_values(self, values: dict, update: bool = True) -> _Out | None:
+        """Move several sliders at once, then run one update (as a release would).
+
+        Parameters
+        ----------
+        values : dict
+            Slider key -> new value; the other sliders stay.
+        update : bool
+            Run the update (False: only move the sliders).
+
+        Returns
+        -------
+        ExplorerOutput or ReachingOutput or None
+            The update's output (the explorer's kind), or None when ``update`` is False.
+        """
+        self._check(values)
+        self._hold = True
+        try:
+            for k, v in values.items():
+                self.sliders[k].value = v
+        finally:
+            self._hold = False
+        return self.update() if update else None
+
+    def reset(self) -> _Out | None:
+        """Every slider back to the base values (``base``), then one update.
+
+        Returns
+        -------
+        ExplorerOutput or ReachingOutput
+            The update's output (the explorer's kind).
+        """
+        return self.set_values(self.base)
+
+    def _on_change(self, _change) -> None:
+        if not self._hold:
+            self.update()
+
+    def update(self) -> _Out:
+        """Re-simulate with the slider values and redraw in place.
+
+        Returns
+        -------
+        ExplorerOutput or ReachingOutput
+            The update's output (the explorer's kind), also kept in ``last``.
+        """
+        self.status.value = "<i>simulating…</i>"
+        out = self._compute(self.values())
+        self.last = out
+        if out.png:
+            self.image.value = out.png
+        color = "#006400" if out.ok else "#B22222"
+        self.status.value = (
+            f'<span style="color:{color}">{html.escape(out.message)}</span>'
+            f" <small>({out.elapsed:.2f} s)</small>"
+        )
+        return out
+
+
+class GainExplorer(_SliderExplorer[ExplorerOutput]):
     """The explorer UI (an ipywidgets ``VBox``); see :func:`gain_explorer`.
 
     Attributes
@@ -387,71 +505,35 @@ class GainExplorer(w.VBox):
     status : ipywidgets.HTML
         The message of the last update.
     reset_button : ipywidgets.Button
+        Back to the base (paper) values.
     last : ExplorerOutput or None
     """
 
     def __init__(self, scenario: Scenario | None = None, t_final: float = 8.0, run: bool = True):
-        self.base_scenario = paper_scenario() if scenario is None else scenario
-        self.base = base_values(self.base_scenario, t_final)
-        self.sliders = {k: _make_slider(k, v) for k, v in self.base.items()}
-        self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width="900px"))
-        self.status = w.HTML(value="<i>not run yet</i>")
-        self.reset_button = w.Button(
-            description="back to the paper's values", layout=w.Layout(width="16em")
+        base_scenario = paper_scenario() if scenario is None else scenario
+        base = base_values(base_scenario, t_final)
+        super().__init__(
+            base_scenario,
+            base,
+            {k: _make_slider(k, v) for k, v in base.items()},
+            w.Button(description="back to the paper's values", layout=w.Layout(width="16em")),
+            image_max_width="900px",
+            css_class="dualarm-explorer",
+            run=run,
         )
-        self.last: ExplorerOutput | None = None
-        self._hold = False
-        for s in self.sliders.values():
-            s.observe(self._on_change, names="value")
-        self.reset_button.on_click(lambda _b: self.reset())
+
+    def _controls(self) -> w.Box:
         keys = list(self.sliders)
         half = (len(keys) + 1) // 2
-        cols = w.HBox(
+        return w.HBox(
             [
                 w.VBox([self.sliders[k] for k in keys[:half]]),
                 w.VBox([self.sliders[k] for k in keys[half:]] + [self.reset_button]),
             ]
         )
-        super().__init__([cols, self.status, self.image])
-        self.add_class("dualarm-explorer")
-        if run:
-            self.update()
 
-    def values(self) -> dict:
-        """The current slider values."""
-        return {k: float(s.value) for k, s in self.sliders.items()}
-
-    def set_values(self, values: dict, update: bool = True) -> ExplorerOutput | None:
-        """Move several sliders at once, then run one update (as a release would)."""
-        self._hold = True
-        try:
-            for k, v in values.items():
-                self.sliders[k].value = v
-        finally:
-            self._hold = False
-        return self.update() if update else None
-
-    def reset(self) -> ExplorerOutput | None:
-        """Every slider back to the base (paper) values, then one update."""
-        return self.set_values(self.base)
-
-    def _on_change(self, _change) -> None:
-        if not self._hold:
-            self.update()
-
-    def update(self) -> ExplorerOutput:
-        """Re-simulate with the slider values and redraw in place."""
-        self.status.value = "<i>simulating…</i>"
-        out = explorer_update(self.values(), self.base_scenario)
-        self.last = out
-        if out.png:
-            self.image.value = out.png
-        color = "#006400" if out.ok else "#B22222"
-        self.status.value = (
-            f'<span style="color:{color}">{html.escape(out.message)}</span>'
-            f" <small>({out.elapsed:.2f} s)</small>"
-        )
-        return out
+    def _compute(self, values: dict) -> ExplorerOutput:
+        return explorer_update(values, self.base_scenario)
 
 
 def gain_explorer(
@@ -733,7 +815,7 @@ def reaching_update(
     return out
 
 
-class ReachingExplorer(w.VBox):
+class ReachingExplorer(_SliderExplorer[ReachingOutput]):
     """Sliders for R, eps and Delta that re-simulate the reaching phase; see
     :func:`reaching_explorer`.
 
@@ -750,61 +832,26 @@ class ReachingExplorer(w.VBox):
     """
 
     def __init__(self, scenario: Scenario | None = None, run: bool = True):
-        self.base_scenario = reaching_base(scenario)
-        self.base = {
-            k: (self.base_scenario.gains.eps if k == "eps" else 1.0) for k in REACHING_SLIDERS
-        }
-        self.sliders = {k: _slider(REACHING_SLIDERS[k], v) for k, v in self.base.items()}
-        self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width="760px"))
-        self.status = w.HTML(value="<i>not run yet</i>")
-        self.reset_button = w.Button(description="back to the base values")
-        self.last: ReachingOutput | None = None
-        self._hold = False
-        for s in self.sliders.values():
-            s.observe(self._on_change, names="value")
-        self.reset_button.on_click(lambda _b: self.reset())
-        controls = w.VBox([*self.sliders.values(), self.reset_button])
-        super().__init__([controls, self.status, self.image])
-        self.add_class("dualarm-reaching-explorer")
-        if run:
-            self.update()
-
-    def values(self) -> dict:
-        """The current slider values."""
-        return {k: float(s.value) for k, s in self.sliders.items()}
-
-    def set_values(self, values: dict, update: bool = True) -> ReachingOutput | None:
-        """Move several sliders at once, then run one update (as a release would)."""
-        _check_reaching_values(values)
-        self._hold = True
-        try:
-            for k, v in values.items():
-                self.sliders[k].value = v
-        finally:
-            self._hold = False
-        return self.update() if update else None
-
-    def reset(self) -> ReachingOutput | None:
-        """Every slider back to the base values, then one update."""
-        return self.set_values(self.base)
-
-    def _on_change(self, _change) -> None:
-        if not self._hold:
-            self.update()
-
-    def update(self) -> ReachingOutput:
-        """Re-simulate with the slider values and redraw in place."""
-        self.status.value = "<i>simulating…</i>"
-        out = reaching_update(self.values(), self.base_scenario)
-        self.last = out
-        if out.png:
-            self.image.value = out.png
-        color = "#006400" if out.ok else "#B22222"
-        self.status.value = (
-            f'<span style="color:{color}">{html.escape(out.message)}</span>'
-            f" <small>({out.elapsed:.2f} s)</small>"
+        base_scenario = reaching_base(scenario)
+        base = {k: (base_scenario.gains.eps if k == "eps" else 1.0) for k in REACHING_SLIDERS}
+        super().__init__(
+            base_scenario,
+            base,
+            {k: _slider(REACHING_SLIDERS[k], v) for k, v in base.items()},
+            w.Button(description="back to the base values"),
+            image_max_width="760px",
+            css_class="dualarm-reaching-explorer",
+            run=run,
         )
-        return out
+
+    def _controls(self) -> w.Box:
+        return w.VBox([*self.sliders.values(), self.reset_button])
+
+    def _compute(self, values: dict) -> ReachingOutput:
+        return reaching_update(values, self.base_scenario)
+
+    def _check(self, values: dict) -> None:
+        _check_reaching_values(values)
 
 
 def reaching_explorer(scenario: Scenario | None = None, run: bool = True) -> ReachingExplorer:
