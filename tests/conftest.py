@@ -1,5 +1,5 @@
 """Shared fixtures for the book tests: the built HTML book, a local web server, headless
-Chromium, and JupyterLab started as the README says.
+Chromium and its pages that may not leave 127.0.0.1, and JupyterLab started as the README says.
 
 The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
 needs only one core, so when a selected test asks for ``book_build`` the build starts in a
@@ -25,6 +25,7 @@ import time
 import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
+from urllib.parse import urlparse
 
 import pytest
 
@@ -188,6 +189,55 @@ def browser():
             b.close()
 
 
+@contextlib.contextmanager
+def open_offline_page(
+    browser,
+    url: str,
+    *,
+    viewport: dict | None = None,
+    wait_until: str = "load",
+    timeout: float | None = None,
+    local_websockets: bool = False,
+):
+    """A new browser context and page at ``url`` that may not leave 127.0.0.1.
+
+    Every request to another host is aborted and its URL appended to ``page.outside``; so is
+    every websocket the page opens (a page of the static book opens none: it has no kernel),
+    or, with ``local_websockets``, every websocket to another host (JupyterLab talks to its
+    kernels over websockets on 127.0.0.1). Yields the page; the context is closed afterwards.
+    """
+    ctx = browser.new_context(viewport=viewport or {"width": 1200, "height": 900})
+    try:
+        outside: list[str] = []
+
+        def route(r):
+            if urlparse(r.request.url).hostname not in ("127.0.0.1", None):
+                outside.append(r.request.url)
+                r.abort()
+            else:
+                r.continue_()
+
+        def websocket(ws):
+            if not local_websockets or urlparse(ws.url).hostname != "127.0.0.1":
+                outside.append(ws.url)
+
+        ctx.route("**/*", route)
+        page = ctx.new_page()
+        page.on("websocket", websocket)
+        page.outside = outside  # type: ignore[attr-defined]
+        page.goto(url, wait_until=wait_until, timeout=timeout)
+        yield page
+    finally:
+        ctx.close()
+
+
+@pytest.fixture(scope="session")
+def offline_page(browser):
+    """``with offline_page(url, ...) as page``: :func:`open_offline_page` in the session's
+    browser."""
+    return functools.partial(open_offline_page, browser)
+
+
 @dataclass
 class LabServer:
     """A running ``jupyter lab`` on 127.0.0.1: its base URL and token."""
@@ -205,6 +255,20 @@ class LabServer:
     def request(self, path: str, method: str) -> None:
         req = urllib.request.Request(self.base + path, method=method, headers=self._auth())
         urllib.request.urlopen(req, timeout=10).close()
+
+    def lab_url(self, workspace: str | None = None) -> str:
+        """The URL that opens JupyterLab with the token: the default workspace, or the named
+        ``workspace`` (a new name starts from a fresh layout, without the tabs that earlier
+        tests left open in the shared server)."""
+        path = "lab" if workspace is None else f"lab/workspaces/{workspace}"
+        return f"{self.base}{path}?token={self.token}"
+
+    def stop_kernels(self) -> None:
+        """Shut down every session and every kernel the server runs."""
+        for session in self.get("api/sessions"):
+            self.request(f"api/sessions/{session['id']}", "DELETE")
+        for kernel in self.get("api/kernels"):
+            self.request(f"api/kernels/{kernel['id']}", "DELETE")
 
     def _auth(self) -> dict:
         return {"Authorization": f"token {self.token}"}
@@ -268,8 +332,7 @@ def _stop_jupyterlab(proc: subprocess.Popen, lab: LabServer) -> None:
     """Shut the kernels and the server down; the server's own shutdown can hang on an
     extension, so after a grace period its process group gets SIGTERM, then SIGKILL."""
     try:
-        for kernel in lab.get("api/kernels"):
-            lab.request(f"api/kernels/{kernel['id']}", "DELETE")
+        lab.stop_kernels()
         lab.request("api/shutdown", "POST")
         proc.wait(timeout=5)
     except (OSError, subprocess.TimeoutExpired):

@@ -8,8 +8,6 @@ grid, and no request leaves 127.0.0.1. The page comes from the session's book bu
 
 from __future__ import annotations
 
-from urllib.parse import urlparse
-
 import pytest
 
 pytestmark = [pytest.mark.book, pytest.mark.browser]
@@ -18,25 +16,11 @@ PAGE = "book/06_reaching_time.html"
 
 
 @pytest.fixture
-def page(browser, built_html, book_url):
+def page(offline_page, built_html, book_url):
+    """The chapter page, offline: see ``open_offline_page`` in tests/conftest.py."""
     assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
-    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
-    pg = ctx.new_page()
-    outside: list[str] = []
-
-    def route(r):
-        if urlparse(r.request.url).hostname not in ("127.0.0.1", None):
-            outside.append(r.request.url)
-            r.abort()
-        else:
-            r.continue_()
-
-    ctx.route("**/*", route)
-    pg.on("websocket", lambda ws: outside.append(ws.url))
-    pg.outside = outside  # type: ignore[attr-defined]
-    pg.goto(f"{book_url.rstrip('/')}/{PAGE}", wait_until="load")
-    yield pg
-    ctx.close()
+    with offline_page(f"{book_url.rstrip('/')}/{PAGE}") as pg:
+        yield pg
 
 
 def _wait_text(page, grid, text: str) -> None:

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from urllib.parse import urlparse
 
 import pytest
 
@@ -31,26 +30,10 @@ def base_url(built_html, book_url) -> str:
 
 
 @pytest.fixture
-def page(browser, base_url):
-    """The chapter page; requests leaving 127.0.0.1 are aborted and listed in ``page.outside``."""
-    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
-    pg = ctx.new_page()
-    outside: list[str] = []
-
-    def route(r):
-        host = urlparse(r.request.url).hostname
-        if host not in ("127.0.0.1", None):
-            outside.append(r.request.url)
-            r.abort()
-        else:
-            r.continue_()
-
-    ctx.route("**/*", route)
-    pg.on("websocket", lambda ws: outside.append(ws.url))
-    pg.outside = outside  # type: ignore[attr-defined]
-    pg.goto(f"{base_url}/{PAGE}", wait_until="load")
-    yield pg
-    ctx.close()
+def page(offline_page, base_url):
+    """The chapter page, offline: see ``open_offline_page`` in tests/conftest.py."""
+    with offline_page(f"{base_url}/{PAGE}") as pg:
+        yield pg
 
 
 def _play_time(frame) -> float:
