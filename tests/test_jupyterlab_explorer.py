@@ -1,102 +1,25 @@
 """Live: the gain explorer re-simulates in JupyterLab when a slider is released.
 
-JupyterLab is started as the README says (``JUPYTER_CONFIG_PATH=.jupyter jupyter lab``) on
-127.0.0.1 with a token, the user's own settings kept out of the way. Headless Chromium opens
-book/07_simulation.md as a notebook, runs it down to the explorer's cell, then moves the
-explorer's K_p slider with the keyboard (a release: the sliders have
-``continuous_update=False``) and waits until the status line and the dashboard image change.
-The time from the key press to the new image is printed (``-s`` shows it) and bounded. No
-request leaves 127.0.0.1.
+The server is the session's ``jupyterlab`` fixture (tests/conftest.py): JupyterLab started as
+the README says (``JUPYTER_CONFIG_PATH=.jupyter jupyter lab``) on 127.0.0.1 with a token, the
+user's own settings kept out of the way. Headless Chromium opens JupyterLab in a workspace of
+its own (no tabs left by earlier tests), opens book/07_simulation.md as a notebook, runs it
+down to the explorer's cell, then moves the explorer's K_p slider with the keyboard (a release:
+the sliders have ``continuous_update=False``) and waits until the status line and the dashboard
+image change. The time from the key press to the new image is printed (``-s`` shows it) and
+bounded. No request and no websocket leaves 127.0.0.1; the kernels are shut down afterwards.
 """
 
 from __future__ import annotations
 
-import json
-import os
-import secrets
-import socket
-import subprocess
-import sys
+import contextlib
 import time
-import urllib.request
-from pathlib import Path
-from urllib.parse import urlparse
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
 CHAPTER = "07_simulation.md"
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(900)]
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _get(url: str, token: str) -> dict:
-    req = urllib.request.Request(url, headers={"Authorization": f"token {token}"})
-    with urllib.request.urlopen(req, timeout=30) as r:
-        return json.loads(r.read())
-
-
-@pytest.fixture(scope="module")
-def lab(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("lab07")
-    port, token = _free_port(), secrets.token_hex(16)
-    env = dict(os.environ)
-    env.update(
-        JUPYTER_CONFIG_PATH=".jupyter",
-        JUPYTER_CONFIG_DIR=str(tmp / "config"),
-        JUPYTERLAB_SETTINGS_DIR=str(tmp / "settings"),
-        JUPYTERLAB_WORKSPACES_DIR=str(tmp / "workspaces"),
-        JUPYTER_RUNTIME_DIR=str(tmp / "runtime"),
-    )
-    exe = Path(sys.executable).with_name("jupyter")
-    cmd = [
-        str(exe) if exe.exists() else "jupyter",
-        "lab",
-        "--no-browser",
-        "--ServerApp.ip=127.0.0.1",
-        f"--ServerApp.port={port}",
-        "--ServerApp.port_retries=0",
-        f"--IdentityProvider.token={token}",
-    ]
-    logpath = tmp / "lab.log"
-    with open(logpath, "w") as log:
-        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
-        base = f"http://127.0.0.1:{port}/"
-        try:
-            deadline = time.monotonic() + 120
-            while True:
-                if proc.poll() is not None:
-                    pytest.fail("jupyter lab exited:\n" + logpath.read_text()[-3000:])
-                try:
-                    _get(base + "api/status", token)
-                    break
-                except OSError:
-                    if time.monotonic() > deadline:
-                        pytest.fail("jupyter lab did not answer in 120 s")
-                    time.sleep(0.5)
-            yield base, token
-        finally:
-            try:
-                req = urllib.request.Request(
-                    base + "api/shutdown",
-                    method="POST",
-                    headers={"Authorization": f"token {token}"},
-                )
-                urllib.request.urlopen(req, timeout=10).close()
-                proc.wait(timeout=30)
-            except Exception:
-                proc.terminate()
-                try:
-                    proc.wait(timeout=30)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait(timeout=30)
 
 
 _STATE = """
@@ -110,76 +33,72 @@ _STATE = """
 """
 
 
-def test_slider_release_resimulates(lab, browser):
-    base, token = lab
-    context = browser.new_context(viewport={"width": 1400, "height": 1000})
-    outside: list[str] = []
-
-    def route(r):
-        if urlparse(r.request.url).hostname not in ("127.0.0.1", None):
-            outside.append(r.request.url)
-            r.abort()
-        else:
-            r.continue_()
-
-    context.route("**/*", route)
-    page = context.new_page()
+def test_slider_release_resimulates(jupyterlab, offline_page):
     t_start = time.monotonic()
     try:
-        page.goto(f"{base}lab?token={token}", wait_until="domcontentloaded", timeout=120_000)
-        listing = page.locator(".jp-DirListing-content")
-        listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
-        listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
-        panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
-        panel.first.wait_for(state="visible", timeout=120_000)
-        # Wait for the kernel; select the explorer's cell; Run > Run All Above Selected Cell,
-        # then run the cell itself (the precomputed grids below it are not needed here).
-        page.wait_for_selector(
-            ".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000
-        )
-        cell = page.locator(".jp-CodeCell").filter(has_text="explorer = gain_explorer").first
-        cell.scroll_into_view_if_needed(timeout=60_000)
-        cell.locator(".jp-InputPrompt").first.click()
-        page.get_by_text("Run", exact=True).first.click()
-        page.get_by_text("Run All Above Selected Cell", exact=True).first.click()
-        cell.locator(".jp-InputPrompt").first.click()
-        page.keyboard.press("Control+Enter")  # run the selected cell
-        page.wait_for_function(
-            f"() => {{ const s = ({_STATE})(); return s && s.src && s.status.includes('t_max'); }}",
-            timeout=300_000,
-        )
-        # Every cell done (no "[*]" prompt left, the kernel idle): a release is then served at once.
-        page.wait_for_function(
-            "() => document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='idle']\")"
-            " && ![...document.querySelectorAll('.jp-InputPrompt')]"
-            ".some(p => p.innerText.includes('*'))",
-            timeout=300_000,
-        )
-        t_ran = time.monotonic() - t_start
-        before = page.evaluate(_STATE)
-        assert before["status"].startswith("completed"), before
-        slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
-        handle = slider.first.locator(".noUi-handle")
-        handle.scroll_into_view_if_needed()
-        handle.focus()
-        t0 = time.monotonic()
-        page.keyboard.press("ArrowRight")  # K_p: 15 -> 15.5, sent on release
-        page.wait_for_function(
-            "(old) => { const s = (" + _STATE + ")(); "
-            "return s && s.src !== old.src && !s.status.includes('simulating'); }",
-            arg=before,
+        with offline_page(
+            jupyterlab.lab_url(workspace="explorer"),
+            viewport={"width": 1400, "height": 1000},
+            wait_until="domcontentloaded",
             timeout=120_000,
-        )
-        latency = time.monotonic() - t0
-        after = page.evaluate(_STATE)
-        print(
-            f"\nchapter opened and run down to the explorer in {t_ran:.1f} s; "
-            f"slider release -> redrawn dashboard in JupyterLab: {latency:.2f} s"
-        )
-        assert after["status"] != before["status"] or after["src"] != before["src"]
-        assert after["status"].startswith("completed")
-        assert slider.first.locator(".widget-readout").inner_text().strip() == "15.5"
-        assert latency < 60.0
-        assert outside == []
+            local_websockets=True,
+        ) as page:
+            _run_explorer(page, t_start)
     finally:
-        context.close()
+        with contextlib.suppress(OSError):
+            jupyterlab.stop_kernels()
+
+
+def _run_explorer(page, t_start: float) -> None:
+    listing = page.locator(".jp-DirListing-content")
+    listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
+    listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
+    panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
+    panel.first.wait_for(state="visible", timeout=120_000)
+    # Wait for the kernel; select the explorer's cell; Run > Run All Above Selected Cell,
+    # then run the cell itself (the precomputed grids below it are not needed here).
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000)
+    cell = page.locator(".jp-CodeCell").filter(has_text="explorer = gain_explorer").first
+    cell.scroll_into_view_if_needed(timeout=60_000)
+    cell.locator(".jp-InputPrompt").first.click()
+    page.get_by_text("Run", exact=True).first.click()
+    page.get_by_text("Run All Above Selected Cell", exact=True).first.click()
+    cell.locator(".jp-InputPrompt").first.click()
+    page.keyboard.press("Control+Enter")  # run the selected cell
+    page.wait_for_function(
+        f"() => {{ const s = ({_STATE})(); return s && s.src && s.status.includes('t_max'); }}",
+        timeout=300_000,
+    )
+    # Every cell done (no "[*]" prompt left, the kernel idle): a release is then served at once.
+    page.wait_for_function(
+        "() => document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='idle']\")"
+        " && ![...document.querySelectorAll('.jp-InputPrompt')]"
+        ".some(p => p.innerText.includes('*'))",
+        timeout=300_000,
+    )
+    t_ran = time.monotonic() - t_start
+    before = page.evaluate(_STATE)
+    assert before["status"].startswith("completed"), before
+    slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
+    handle = slider.first.locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    handle.focus()
+    t0 = time.monotonic()
+    page.keyboard.press("ArrowRight")  # K_p: 15 -> 15.5, sent on release
+    page.wait_for_function(
+        "(old) => { const s = (" + _STATE + ")(); "
+        "return s && s.src !== old.src && !s.status.includes('simulating'); }",
+        arg=before,
+        timeout=120_000,
+    )
+    latency = time.monotonic() - t0
+    after = page.evaluate(_STATE)
+    print(
+        f"\nchapter opened and run down to the explorer in {t_ran:.1f} s; "
+        f"slider release -> redrawn dashboard in JupyterLab: {latency:.2f} s"
+    )
+    assert after["status"] != before["status"] or after["src"] != before["src"]
+    assert after["status"].startswith("completed")
+    assert slider.first.locator(".widget-readout").inner_text().strip() == "15.5"
+    assert latency < 60.0
+    assert page.outside == []
