@@ -12,7 +12,7 @@ from dualarm.forceloop import force_loop, force_loop_along, measured_force_contr
 from dualarm.params import Uncertainty
 from dualarm.plant import manifold_state
 from dualarm.scenario import desired_force, desired_motion
-from dualarm.simulate import plant_rates, scenario_arrays
+from dualarm.simulate import controller_arrays, plant_rates, scenario_arrays
 from dualarm.vsc import control_torque
 
 SC = paper_scenario()
@@ -34,18 +34,9 @@ def _one_sample_map(sc, z, f_meas, t=0.0):
         rpd_dot,
         rpd_ddot,
         desired_force(t, a["traj"]),
-        a["beta_hat"],
-        a["delta_beta"],
-        a["df_arm"],
-        a["df_obj"],
         a["lengths"],
         a["geom"],
-        a["R"],
-        a["eps"],
-        a["Delta"],
-        a["Kf"],
-        a["Kp"],
-        a["mode"],
+        controller_arrays(sc),
     )
     _, f, _ = plant_rates(
         t, z, tau, a["beta"], a["lengths"], a["geom"], a["elbow"], a["dist"], a["traj"]

@@ -22,8 +22,9 @@ from dualarm.reduced import (
     transformation_jacobian_dot,
 )
 from dualarm.scenario import desired_force, desired_motion
-from dualarm.simulate import scenario_arrays
+from dualarm.simulate import controller_arrays, scenario_arrays
 from dualarm.vsc import (
+    CONTROLLER_FIELDS,
     SAT,
     SGN,
     control_torque,
@@ -59,19 +60,19 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
         rpd_dot,
         rpd_ddot,
         fd,
-        A["beta_hat"] if beta_hat is None else beta_hat,
-        A["delta_beta"],
-        A["df_arm"],
-        A["df_obj"],
         LEN,
         GEOM,
-        A["R"],
-        A["eps"],
-        A["Delta"],
-        A["Kf"],
-        A["Kp"],
-        mode,
+        _ctrl(mode, beta_hat),
     )
+
+
+def _ctrl(mode, beta_hat=None):
+    """The controller tuple of the paper scenario, with another switching mode or beta_hat."""
+    ctrl = dict(zip(CONTROLLER_FIELDS, controller_arrays(paper_scenario()), strict=True))
+    ctrl["mode"] = mode
+    if beta_hat is not None:
+        ctrl["beta_hat"] = beta_hat
+    return tuple(ctrl[name] for name in CONTROLLER_FIELDS)
 
 
 def test_switching_function_is_rdot_minus_rdot_eq():
@@ -238,9 +239,7 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
         rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
         tau2, s2 = control_torque_with_jacobians(
             Jq, Jq_inv, Jqd, Ag, Adg, q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas,
-            int_ef, rpd, rpd_dot, rpd_ddot, desired_force(t, A["traj"]), A["beta_hat"],
-            A["delta_beta"], A["df_arm"], A["df_obj"], LEN, GEOM, A["R"], A["eps"], A["Delta"],
-            A["Kf"], A["Kp"], mode,
+            int_ef, rpd, rpd_dot, rpd_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode),
         )  # fmt: skip
         np.testing.assert_allclose(tau2, tau, rtol=1e-12, atol=1e-9)
         np.testing.assert_allclose(s2, s, rtol=1e-12, atol=1e-12)

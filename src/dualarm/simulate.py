@@ -39,9 +39,16 @@ from dualarm._jit import kernel, parallel_kernel, prange
 from dualarm.closed_chain import constraints
 from dualarm.plant import kkt_solve, plant_state, state_rates
 from dualarm.scenario import Scenario, desired_force, desired_motion
-from dualarm.vsc import SAT, SGN, control_torque_with_jacobians
+from dualarm.vsc import CONTROLLER_FIELDS, SAT, SGN, control_torque_with_jacobians
 
-__all__ = ["SimResult", "simulate", "simulate_batch", "scenario_arrays", "STOP_REASONS"]
+__all__ = [
+    "SimResult",
+    "simulate",
+    "simulate_batch",
+    "scenario_arrays",
+    "controller_arrays",
+    "STOP_REASONS",
+]
 
 #: status code -> cause, as reported in :attr:`SimResult.message`
 STOP_REASONS = {
@@ -302,6 +309,7 @@ def _closed_loop(
     controller's (q, q') and kinematics, and for the first RK4 stage (under the new torque).
     """
     d3 = geom[2]
+    ctrl = (beta_hat, delta_beta, df_arm, df_obj, R, eps, Delta, Kf, Kp, mode)  # CONTROLLER_FIELDS
     z = z0.copy()
     f_meas = desired_force(0.0, traj)
     tau = np.zeros(6)
@@ -338,18 +346,9 @@ def _closed_loop(
             rpd_dot,
             rpd_ddot,
             fd,
-            beta_hat,
-            delta_beta,
-            df_arm,
-            df_obj,
             lengths,
             geom,
-            R,
-            eps,
-            Delta,
-            Kf,
-            Kp,
-            mode,
+            ctrl,
         )
         # row k of out, entry by entry: a view out[k] would update the reference count of the
         # whole buffer, which in a batch the threads share
@@ -418,6 +417,13 @@ def scenario_arrays(scenario: Scenario) -> dict:
         Kp=g.Kp_vector,
         mode=SAT if g.switching == "sat" else SGN,
     )
+
+
+def controller_arrays(scenario: Scenario) -> tuple:
+    """The controller tuple ``ctrl`` of :func:`dualarm.vsc.control_torque` for a scenario: its
+    :data:`dualarm.vsc.CONTROLLER_FIELDS` from :func:`scenario_arrays`, in that order."""
+    a = scenario_arrays(scenario)
+    return tuple(a[name] for name in CONTROLLER_FIELDS)
 
 
 def initial_plant_state(scenario: Scenario) -> np.ndarray:

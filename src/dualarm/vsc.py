@@ -22,6 +22,7 @@ from dualarm.reduced import (
 __all__ = [
     "SAT",
     "SGN",
+    "CONTROLLER_FIELDS",
     "switching_function",
     "equivalent_velocities",
     "switching_term",
@@ -34,6 +35,20 @@ __all__ = [
 
 SAT = 0  #: boundary-layer switching sat(s_i / Delta_i)
 SGN = 1  #: ideal switching sgn(s_i)
+
+#: The entries of the controller tuple ``ctrl`` of :func:`control_torque`, in order.
+CONTROLLER_FIELDS = (
+    "beta_hat",
+    "delta_beta",
+    "df_arm",
+    "df_obj",
+    "R",
+    "eps",
+    "Delta",
+    "Kf",
+    "Kp",
+    "mode",
+)
 
 
 @kernel
@@ -189,18 +204,9 @@ def control_torque(
     rpd_dot: np.ndarray,
     rpd_ddot: np.ndarray,
     fd: np.ndarray,
-    beta_hat: np.ndarray,
-    delta_beta: np.ndarray,
-    df_arm: np.ndarray,
-    df_obj: np.ndarray,
     lengths: np.ndarray,
     geom: np.ndarray,
-    R: np.ndarray,
-    eps: float,
-    Delta: np.ndarray,
-    Kf: np.ndarray,
-    Kp: np.ndarray,
-    mode: int,
+    ctrl: tuple,
 ):
     """The VSC law (24) applied in joint space as (33).
 
@@ -212,6 +218,28 @@ def control_torque(
     e_f = f - f_d in r_eq'' (this is the sampled force loop, see :mod:`dualarm.forceloop`).
     The law itself is written out in :func:`control_torque_with_jacobians`; this entry point
     first computes the arms' grasp kinematics, J_q (17), its closed-form inverse and Jdot_q.
+
+    Parameters
+    ----------
+    q, qd : ndarray (6,)
+        Measured joint angles and rates.
+    rp, rp_dot : ndarray (2,)
+        r_p = [x, theta] and its rate.
+    f_meas : ndarray (4,)
+        Measured force [f_int; f_n].
+    int_ef : ndarray (4,)
+        Integral of e_f, N s.
+    rpd, rpd_dot, rpd_ddot : ndarray (2,)
+        Desired motion (38) and its derivatives.
+    fd : ndarray (4,)
+        Desired force (38).
+    lengths : ndarray (2, 3)
+    geom : ndarray (5,)
+    ctrl : tuple
+        What the controller knows and its gains, :data:`CONTROLLER_FIELDS` in that order:
+        (beta_hat (14,), delta_beta (14,), delta f~_i bound (3,), delta f~_0 bound (3,), R (6, 6),
+        eps, Delta (6,), K_f diagonal (4,), K_p diagonal (2,), mode :data:`SAT` or :data:`SGN`);
+        :func:`dualarm.simulate.controller_arrays` builds it from a scenario.
 
     Returns
     -------
@@ -242,18 +270,9 @@ def control_torque(
         rpd_dot,
         rpd_ddot,
         fd,
-        beta_hat,
-        delta_beta,
-        df_arm,
-        df_obj,
         lengths,
         geom,
-        R,
-        eps,
-        Delta,
-        Kf,
-        Kp,
-        mode,
+        ctrl,
     )
 
 
@@ -274,23 +293,15 @@ def control_torque_with_jacobians(
     rpd_dot: np.ndarray,
     rpd_ddot: np.ndarray,
     fd: np.ndarray,
-    beta_hat: np.ndarray,
-    delta_beta: np.ndarray,
-    df_arm: np.ndarray,
-    df_obj: np.ndarray,
     lengths: np.ndarray,
     geom: np.ndarray,
-    R: np.ndarray,
-    eps: float,
-    Delta: np.ndarray,
-    Kf: np.ndarray,
-    Kp: np.ndarray,
-    mode: int,
+    ctrl: tuple,
 ):
     """:func:`control_torque` given J_q, J_q^{-1}, Jdot_q and the grasp Jacobians A_i, Adot_i
     (2, 3, 3) at (q, qd): the closed loop has them from the plant state at the sampling instant
     (the kinematics is known exactly, so the controller's and the plant's are the same numbers),
     and it tests J_q for singularity with them."""
+    beta_hat, delta_beta, df_arm, df_obj, R, eps, Delta, Kf, Kp, mode = ctrl
     ef = f_meas - fd
     ep = rp - rpd
     ep_dot = rp_dot - rpd_dot
