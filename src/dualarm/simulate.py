@@ -280,21 +280,12 @@ def _closed_loop(
     Ts: float,
     substeps: int,
     beta: np.ndarray,
-    beta_hat: np.ndarray,
-    delta_beta: np.ndarray,
-    df_arm: np.ndarray,
-    df_obj: np.ndarray,
     lengths: np.ndarray,
     geom: np.ndarray,
     elbow: np.ndarray,
     dist: np.ndarray,
     traj: np.ndarray,
-    R: np.ndarray,
-    eps: float,
-    Delta: np.ndarray,
-    Kf: np.ndarray,
-    Kp: np.ndarray,
-    mode: int,
+    ctrl: tuple,
     force_limit: float,
     out: np.ndarray,
 ):
@@ -309,7 +300,6 @@ def _closed_loop(
     controller's (q, q') and kinematics, and for the first RK4 stage (under the new torque).
     """
     d3 = geom[2]
-    ctrl = (beta_hat, delta_beta, df_arm, df_obj, R, eps, Delta, Kf, Kp, mode)  # CONTROLLER_FIELDS
     z = z0.copy()
     f_meas = desired_force(0.0, traj)
     tau = np.zeros(6)
@@ -438,27 +428,9 @@ def initial_plant_state(scenario: Scenario) -> np.ndarray:
 #: Width of a row of the kernels' output buffer (see :func:`_closed_loop`).
 ROW_WIDTH = 44
 
-#: Per-run kernel arguments, in the order of :func:`_closed_loop` after (z0, n, Ts).
-_RUN_FIELDS = (
-    "substeps",
-    "beta",
-    "beta_hat",
-    "delta_beta",
-    "df_arm",
-    "df_obj",
-    "lengths",
-    "geom",
-    "elbow",
-    "dist",
-    "traj",
-    "R",
-    "eps",
-    "Delta",
-    "Kf",
-    "Kp",
-    "mode",
-    "force_limit",
-)
+#: Per-run plant arguments of :func:`_closed_loop` after (z0, n, Ts); then come the controller
+#: tuple (:data:`dualarm.vsc.CONTROLLER_FIELDS`), force_limit and the output buffer.
+_PLANT_FIELDS = ("substeps", "beta", "lengths", "geom", "elbow", "dist", "traj")
 
 
 def _run_arguments(scenario: Scenario) -> dict:
@@ -527,7 +499,9 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
     t_final, n = _samples(t_final, scenario.Ts)
     a = _run_arguments(scenario)
     out = np.zeros((n, ROW_WIDTH))
-    rows, status = _closed_loop(a["z0"], n, scenario.Ts, *(a[name] for name in _RUN_FIELDS), out)
+    plant = (a[name] for name in _PLANT_FIELDS)
+    ctrl = tuple(a[name] for name in CONTROLLER_FIELDS)
+    rows, status = _closed_loop(a["z0"], n, scenario.Ts, *plant, ctrl, a["force_limit"], out)
     return _result(out, rows, status, n, scenario, copy=True)
 
 
@@ -538,21 +512,12 @@ def _closed_loop_batch(
     Ts,
     substeps,
     beta,
-    beta_hat,
-    delta_beta,
-    df_arm,
-    df_obj,
     lengths,
     geom,
     elbow,
     dist,
     traj,
-    R,
-    eps,
-    Delta,
-    Kf,
-    Kp,
-    mode,
+    ctrl,
     force_limit,
     out,
     rows,
@@ -574,21 +539,23 @@ def _closed_loop_batch(
             Ts,
             substeps[b],
             beta[b].copy(),
-            beta_hat[b].copy(),
-            delta_beta[b].copy(),
-            df_arm[b].copy(),
-            df_obj[b].copy(),
             lengths[b].copy(),
             geom[b].copy(),
             elbow[b].copy(),
             dist[b].copy(),
             traj[b].copy(),
-            R[b].copy(),
-            eps[b],
-            Delta[b].copy(),
-            Kf[b].copy(),
-            Kp[b].copy(),
-            mode[b],
+            (  # run b's controller tuple, CONTROLLER_FIELDS
+                ctrl[0][b].copy(),
+                ctrl[1][b].copy(),
+                ctrl[2][b].copy(),
+                ctrl[3][b].copy(),
+                ctrl[4][b].copy(),
+                ctrl[5][b],
+                ctrl[6][b].copy(),
+                ctrl[7][b].copy(),
+                ctrl[8][b].copy(),
+                ctrl[9][b],
+            ),
             force_limit[b],
             out[b],
         )
@@ -648,7 +615,7 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
     args = [_run_arguments(sc) for sc in scenarios]
     stacked = {
         name: np.ascontiguousarray(np.stack([np.asarray(a[name]) for a in args]))
-        for name in ("z0", *_RUN_FIELDS)
+        for name in ("z0", *_PLANT_FIELDS, *CONTROLLER_FIELDS, "force_limit")
     }
     stacked["substeps"] = stacked["substeps"].astype(np.int64)
     stacked["mode"] = stacked["mode"].astype(np.int64)
@@ -656,8 +623,10 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
     out = np.zeros((nb, n, ROW_WIDTH))
     rows = np.zeros(nb, dtype=np.int64)
     status = np.zeros(nb, dtype=np.int64)
+    plant = (stacked[name] for name in _PLANT_FIELDS)
+    ctrl = tuple(stacked[name] for name in CONTROLLER_FIELDS)
     _closed_loop_batch(
-        stacked["z0"], n, Ts, *(stacked[name] for name in _RUN_FIELDS), out, rows, status
+        stacked["z0"], n, Ts, *plant, ctrl, stacked["force_limit"], out, rows, status
     )
     return [
         _result(out[b], int(rows[b]), int(status[b]), n, sc, copy=False)
