@@ -498,7 +498,7 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
         raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
     t_final, n = _samples(t_final, scenario.Ts)
     a = _run_arguments(scenario)
-    out = np.zeros((n, ROW_WIDTH))
+    out = np.empty((n, ROW_WIDTH))  # rows past the last one written are never returned
     plant = (a[name] for name in _PLANT_FIELDS)
     ctrl = tuple(a[name] for name in CONTROLLER_FIELDS)
     rows, status = _closed_loop(a["z0"], n, scenario.Ts, *plant, ctrl, a["force_limit"], out)
@@ -620,7 +620,7 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
     stacked["substeps"] = stacked["substeps"].astype(np.int64)
     stacked["mode"] = stacked["mode"].astype(np.int64)
     nb = len(scenarios)
-    out = np.zeros((nb, n, ROW_WIDTH))
+    out = np.empty((nb, n, ROW_WIDTH))  # (np.empty: huge pages, no zeroing page faults)
     rows = np.zeros(nb, dtype=np.int64)
     status = np.zeros(nb, dtype=np.int64)
     plant = (stacked[name] for name in _PLANT_FIELDS)
