@@ -223,7 +223,6 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
     computes them itself from the measured (q, qd)."""
     from dualarm.plant import plant_state
     from dualarm.reduced import generalized_coordinates
-    from dualarm.vsc import control_torque_with_jacobians
 
     rng = np.random.default_rng(3)
     for _ in range(20):
@@ -237,9 +236,10 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
         tau, s = _control(q, qd, f_meas, int_ef, t, mode)
         rp = generalized_coordinates(q, LEN, GEOM)
         rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
-        tau2, s2 = control_torque_with_jacobians(
-            Jq, Jq_inv, Jqd, Ag, Adg, q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas,
-            int_ef, rpd, rpd_dot, rpd_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode),
+        kin = (Jq, Jq_inv, Jqd, Ag, Adg)
+        tau2, s2 = control_torque(
+            q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas, int_ef, rpd, rpd_dot,
+            rpd_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode), kin,
         )  # fmt: skip
         np.testing.assert_allclose(tau2, tau, rtol=1e-12, atol=1e-9)
         np.testing.assert_allclose(s2, s, rtol=1e-12, atol=1e-12)

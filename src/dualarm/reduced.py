@@ -38,10 +38,10 @@ __all__ = [
     "transformation_jacobian_dot_from_grasps",
     "transformation_jacobian_inverse",
     "transformation_jacobian_inverse_from_grasps",
+    "joint_kinematics",
     "reduced_dynamics",
     "reduced_disturbance",
     "reduced_regressor",
-    "reduced_regressor_with_jacobians",
     "reduced_regressor_from_grasps",
 ]
 
@@ -185,6 +185,27 @@ def transformation_jacobian_inverse_from_grasps(A, Jc, alpha):
 
 
 @kernel
+def joint_kinematics(q, qd, lengths, geom):
+    """Everything kinematic that the controller (33) needs at (q, qd), from one evaluation of each
+    arm's grasp kinematics (:func:`dualarm.closed_chain.grasp_kinematics`).
+
+    Returns
+    -------
+    Jq, Jq_inv, Jqd : ndarray (6, 6)
+        J_q (17), its closed-form inverse and Jdot_q.
+    A, Ad : ndarray (2, 3, 3)
+        The grasp Jacobians A_i (5) and their rates.
+    """
+    alpha = geom[3]
+    A, P, Jc = grasp_kinematics(q, lengths, geom)
+    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
+    Jq = transformation_jacobian_from_grasps(A, Jc, alpha)
+    Jq_inv = transformation_jacobian_inverse_from_grasps(A, Jc, alpha)
+    Jqd = transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
+    return Jq, Jq_inv, Jqd, A, Ad
+
+
+@kernel
 def reduced_dynamics(q, qd, beta, lengths, geom):
     """H, C_r, G_r of the transformed model (18)-(19).
 
@@ -225,16 +246,7 @@ def reduced_regressor(q, qd, rdd_eq, rd_eq, lengths, geom):
     qdd_eq : ndarray (6,)
     qd_eq : ndarray (6,)
     """
-    Jinv = transformation_jacobian_inverse(q, lengths, geom)
-    Jqd = transformation_jacobian_dot(q, qd, lengths, geom)
-    return reduced_regressor_with_jacobians(Jinv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom)
-
-
-@kernel
-def reduced_regressor_with_jacobians(Jinv, Jqd, q, qd, rdd_eq, rd_eq, lengths, geom):
-    """:func:`reduced_regressor` given J_q^{-1} and Jdot_q at (q, qd)."""
-    A, P, _ = grasp_kinematics(q, lengths, geom)
-    Ad, _ = grasp_kinematics_dot(q, qd, A, P, lengths)
+    _, Jinv, Jqd, A, Ad = joint_kinematics(q, qd, lengths, geom)
     return reduced_regressor_from_grasps(Jinv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom)
 
 

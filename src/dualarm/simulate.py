@@ -39,7 +39,7 @@ from dualarm._jit import kernel, parallel_kernel, prange
 from dualarm.closed_chain import constraints
 from dualarm.plant import kkt_solve, plant_state, state_rates
 from dualarm.scenario import Scenario, desired_force, desired_motion
-from dualarm.vsc import CONTROLLER_FIELDS, SAT, SGN, control_torque_with_jacobians
+from dualarm.vsc import CONTROLLER_FIELDS, SAT, SGN, control_torque
 
 __all__ = [
     "SimResult",
@@ -188,8 +188,9 @@ def sample_state(
 @kernel
 def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
     """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
-    qdd, f = kkt_solve(state[2], state[3], tau)
-    zr = state_rates(z, qdd, state[4][4:6], state[7][4:6])
+    _, _, K, b, Jq, _, _, Jqd_qd, _, _, _ = state
+    qdd, f = kkt_solve(K, b, tau)
+    zr = state_rates(z, qdd, Jq[4:6], Jqd_qd[4:6])  # J_p and Jdot_p qd
     fd = desired_force(t, traj)
     dz = np.empty(8)
     for i in range(4):
@@ -225,7 +226,7 @@ def plant_rates(
         0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
     """
     state = sample_state(t, z, beta, lengths, geom, elbow, dist)
-    status = state[10]
+    status = state[-1]
     if status != 0:
         return np.zeros(8), np.zeros(4), status
     dz, f = sample_rates(t, z, tau, state, traj)
@@ -320,25 +321,10 @@ def _closed_loop(
             return k, 5
         rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
         fd = desired_force(t, traj)
-        tau, s = control_torque_with_jacobians(
-            Jq,
-            Jq_inv,
-            Jqd,
-            A,
-            Ad,
-            q,
-            qd,
-            z[0:2],
-            z[2:4],
-            f_meas,
-            z[4:8],
-            rpd,
-            rpd_dot,
-            rpd_ddot,
-            fd,
-            lengths,
-            geom,
-            ctrl,
+        kin = (Jq, Jq_inv, Jqd, A, Ad)  # the controller's kinematics: the plant state's
+        rp, rp_dot, int_ef = z[0:2], z[2:4], z[4:8]
+        tau, s = control_torque(
+            q, qd, rp, rp_dot, f_meas, int_ef, rpd, rpd_dot, rpd_ddot, fd, lengths, geom, ctrl, kin
         )
         # row k of out, entry by entry: a view out[k] would update the reference count of the
         # whole buffer, which in a batch the threads share

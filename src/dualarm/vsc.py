@@ -11,13 +11,8 @@ import numpy as np
 
 from dualarm._jit import kernel
 from dualarm._linalg import dot
-from dualarm.closed_chain import grasp_jacobian, grasp_kinematics, grasp_kinematics_dot
-from dualarm.reduced import (
-    reduced_regressor_from_grasps,
-    transformation_jacobian_dot_from_grasps,
-    transformation_jacobian_from_grasps,
-    transformation_jacobian_inverse_from_grasps,
-)
+from dualarm.closed_chain import grasp_jacobian
+from dualarm.reduced import joint_kinematics, reduced_regressor_from_grasps
 
 __all__ = [
     "SAT",
@@ -30,7 +25,6 @@ __all__ = [
     "disturbance_bound_from_grasps",
     "uncertainty_bound",
     "control_torque",
-    "control_torque_with_jacobians",
 ]
 
 SAT = 0  #: boundary-layer switching sat(s_i / Delta_i)
@@ -207,6 +201,7 @@ def control_torque(
     lengths: np.ndarray,
     geom: np.ndarray,
     ctrl: tuple,
+    kin=None,
 ):
     """The VSC law (24) applied in joint space as (33).
 
@@ -216,8 +211,10 @@ def control_torque(
     with T_d = delta T .* sgn(s) (25); with ``mode == SAT`` every sgn(s_i) is sat(s_i / Delta_i).
     ``f_meas`` is the force measured at the sampling instant; it enters both "+ B f" and
     e_f = f - f_d in r_eq'' (this is the sampled force loop, see :mod:`dualarm.forceloop`).
-    The law itself is written out in :func:`control_torque_with_jacobians`; this entry point
-    first computes the arms' grasp kinematics, J_q (17), its closed-form inverse and Jdot_q.
+    The kinematics the law needs at (q, q') -- J_q (17), its closed-form inverse, Jdot_q and the
+    grasp Jacobians A_i, Adot_i -- are computed here unless ``kin`` brings them: the closed loop
+    has them from the plant state at the sampling instant (the kinematics is known exactly, so
+    the controller's and the plant's are the same numbers).
 
     Parameters
     ----------
@@ -240,6 +237,10 @@ def control_torque(
         (beta_hat (14,), delta_beta (14,), delta f~_i bound (3,), delta f~_0 bound (3,), R (6, 6),
         eps, Delta (6,), K_f diagonal (4,), K_p diagonal (2,), mode :data:`SAT` or :data:`SGN`);
         :func:`dualarm.simulate.controller_arrays` builds it from a scenario.
+    kin : tuple, optional
+        (J_q, J_q^{-1}, Jdot_q (6, 6), A, Adot (2, 3, 3)) at (q, q'), as
+        :func:`dualarm.reduced.joint_kinematics` returns them and the plant state of
+        :func:`dualarm.plant.plant_state` holds them.
 
     Returns
     -------
@@ -248,59 +249,9 @@ def control_torque(
     s : ndarray (6,)
         The switching function (22) at this instant.
     """
-    alpha = geom[3]
-    A, P, Jc = grasp_kinematics(q, lengths, geom)
-    Ad, Jcd = grasp_kinematics_dot(q, qd, A, P, lengths)
-    Jq = transformation_jacobian_from_grasps(A, Jc, alpha)
-    Jq_inv = transformation_jacobian_inverse_from_grasps(A, Jc, alpha)  # closed form (17)
-    Jqd = transformation_jacobian_dot_from_grasps(A, Ad, Jc, Jcd, alpha)
-    return control_torque_with_jacobians(
-        Jq,
-        Jq_inv,
-        Jqd,
-        A,
-        Ad,
-        q,
-        qd,
-        rp,
-        rp_dot,
-        f_meas,
-        int_ef,
-        rpd,
-        rpd_dot,
-        rpd_ddot,
-        fd,
-        lengths,
-        geom,
-        ctrl,
-    )
-
-
-@kernel(inline=False)
-def control_torque_with_jacobians(
-    Jq: np.ndarray,
-    Jq_inv: np.ndarray,
-    Jqd: np.ndarray,
-    A: np.ndarray,
-    Ad: np.ndarray,
-    q: np.ndarray,
-    qd: np.ndarray,
-    rp: np.ndarray,
-    rp_dot: np.ndarray,
-    f_meas: np.ndarray,
-    int_ef: np.ndarray,
-    rpd: np.ndarray,
-    rpd_dot: np.ndarray,
-    rpd_ddot: np.ndarray,
-    fd: np.ndarray,
-    lengths: np.ndarray,
-    geom: np.ndarray,
-    ctrl: tuple,
-):
-    """:func:`control_torque` given J_q, J_q^{-1}, Jdot_q and the grasp Jacobians A_i, Adot_i
-    (2, 3, 3) at (q, qd): the closed loop has them from the plant state at the sampling instant
-    (the kinematics is known exactly, so the controller's and the plant's are the same numbers),
-    and it tests J_q for singularity with them."""
+    if kin is None:
+        kin = joint_kinematics(q, qd, lengths, geom)
+    Jq, Jq_inv, Jqd, A, Ad = kin
     beta_hat, delta_beta, df_arm, df_obj, R, eps, Delta, Kf, Kp, mode = ctrl
     ef = f_meas - fd
     ep = rp - rpd
