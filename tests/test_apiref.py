@@ -1,6 +1,6 @@
 """The generated API reference covers every public name and shows real docstrings."""
 
-from dualarm.apiref import MODULES, api_markdown, public_names
+from dualarm.teaching.apiref import MODULES, api_markdown, public_names
 
 
 def test_every_public_callable_is_documented():

@@ -1,6 +1,6 @@
 """Browser test of the reaching chapter's built page (book/06_reaching_time.md), offline.
 
-The precomputed R x eps grid (:func:`dualarm.widgets.reaching_grid`) switches between its
+The precomputed R x eps grid (:func:`dualarm.views.widgets.reaching_grid`) switches between its
 build-time runs in the browser, with no kernel: each of its two sliders moves one axis of the
 grid, and no request leaves 127.0.0.1. The page comes from the session's book build
 (``built_html`` and ``book_url`` in tests/conftest.py).

@@ -1,4 +1,4 @@
-"""Tests of the Fig. 2 diagram (dualarm.diagrams)."""
+"""Tests of the Fig. 2 diagram (dualarm.views.diagrams)."""
 
 import matplotlib
 
@@ -9,8 +9,8 @@ import pytest  # noqa: E402
 from matplotlib import pyplot as plt  # noqa: E402
 
 from dualarm.arm import forward_kinematics  # noqa: E402
-from dualarm.diagrams import draw_arm, drawn_points  # noqa: E402
 from dualarm.params import ArmParams  # noqa: E402
+from dualarm.views.diagrams import draw_arm, drawn_points  # noqa: E402
 
 
 @pytest.mark.parametrize("i", [1, 2])

@@ -1,4 +1,4 @@
-"""dualarm.drawing.draw_scene: both arms in the world frame, robot 2 mirrored, on the circle."""
+"""dualarm.views.drawing.draw_scene: both arms in the world frame, robot 2 mirrored."""
 
 from __future__ import annotations
 
@@ -13,9 +13,9 @@ from matplotlib.colors import to_hex  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from dualarm.arm import joint_positions  # noqa: E402
-from dualarm.drawing import arm_points_world, draw_scene  # noqa: E402
 from dualarm.params import Geometry, System  # noqa: E402
 from dualarm.plant import manifold_state  # noqa: E402
+from dualarm.views.drawing import arm_points_world, draw_scene  # noqa: E402
 
 
 @pytest.fixture

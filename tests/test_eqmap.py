@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from dualarm.eqmap import EQUATIONS, as_markdown, resolve
+from dualarm.teaching.eqmap import EQUATIONS, as_markdown, resolve
 
 TESTS = Path(__file__).parent
 
@@ -30,7 +30,7 @@ def test_markdown_has_a_row_per_equation():
 
 
 def test_function_links_point_at_api_entries():
-    from dualarm.apiref import api_markdown
+    from dualarm.teaching.apiref import api_markdown
 
     labels = set(re.findall(r"^\((api-[^)]*)\)=", api_markdown(), re.M))
     used = set(re.findall(r"<(api-[^>]*)>", as_markdown()))

@@ -5,7 +5,7 @@ from math import asin, sqrt
 import numpy as np
 import pytest
 
-from dualarm import exercises as ex
+from dualarm.teaching import exercises as ex
 
 
 def _ok(res):
@@ -183,8 +183,8 @@ def test_ch4_property4_ratio(ratio):
 
 
 def test_ch5_kf_limit():
-    from dualarm.exercises import check_ch5_kf_limit
     from dualarm.forceloop import force_loop
+    from dualarm.teaching.exercises import check_ch5_kf_limit
 
     sc, q = ex._paper_start_config()
     lam = np.linalg.eigvals(force_loop(sc, q).S_hat).real
@@ -199,7 +199,7 @@ def test_ch6_t_max_doubled_R():
     from dataclasses import replace
 
     from dualarm import paper_scenario, reaching_time_bound
-    from dualarm.exercises import check_ch6_t_max_doubled_R
+    from dualarm.teaching.exercises import check_ch6_t_max_doubled_R
 
     rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
     c3 = 2 * rb.c3
@@ -211,7 +211,7 @@ def test_ch6_t_max_doubled_R():
 
 
 def test_ch8_precision():
-    from dualarm.exercises import check_ch8_precision
+    from dualarm.teaching.exercises import check_ch8_precision
 
     assert check_ch8_precision(0.05 / 15 * 1e3, 50.0)
     assert not check_ch8_precision(0.05 / 15, 50.0)  # metres
@@ -222,7 +222,7 @@ def test_ch8_precision():
 def test_ch8_settling():
     from math import log
 
-    from dualarm.exercises import check_ch8_settling
+    from dualarm.teaching.exercises import check_ch8_settling
 
     assert check_ch8_settling(0.05 + 4.6 / 15)  # the worked answer, 0.357 s
     assert check_ch8_settling(0.357)
@@ -236,7 +236,7 @@ def test_ch8_settling():
 def test_ch9_margin():
     from types import SimpleNamespace
 
-    from dualarm.exercises import check_ch9_margin
+    from dualarm.teaching.exercises import check_ch9_margin
 
     mc = SimpleNamespace(worst_ratio=0.483)
     assert check_ch9_margin(0.517, mc)
@@ -246,7 +246,7 @@ def test_ch9_margin():
 
 def test_ch7_fn_error():
     from dualarm import paper_scenario, simulate
-    from dualarm.exercises import check_ch7_fn_error
+    from dualarm.teaching.exercises import check_ch7_fn_error
 
     r = simulate(paper_scenario(), 2.0)
     late = r.t >= 1.0
@@ -260,7 +260,7 @@ def test_ch10_envelope():
 
     from dualarm import paper_scenario, reaching_time_bound
     from dualarm.bounds import reaching_envelope
-    from dualarm.exercises import check_ch10_envelope
+    from dualarm.teaching.exercises import check_ch10_envelope
 
     rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
     p, c = reaching_envelope(0.0, rb, printed=True), reaching_envelope(0.0, rb)

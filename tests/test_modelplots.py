@@ -1,4 +1,4 @@
-"""Every figure of chapters 1-4 has labelled axes with units (dualarm.modelplots)."""
+"""Every figure of chapters 1-4 has labelled axes with units (dualarm.views.modelplots)."""
 
 import matplotlib
 
@@ -9,10 +9,11 @@ import pytest  # noqa: E402
 from matplotlib import pyplot as plt  # noqa: E402
 
 from dualarm import analysis as an  # noqa: E402
-from dualarm import modelplots  # noqa: E402
 from dualarm.bounds import inertia_bounds  # noqa: E402
+from dualarm.checks.compare import compare_with_threebody  # noqa: E402
 from dualarm.params import ArmParams, Uncertainty  # noqa: E402
 from dualarm.scenario import paper_scenario  # noqa: E402
+from dualarm.views import modelplots  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +27,7 @@ def data():
         "spectra": an.path_spectra(path),
         "ib": inertia_bounds(sc),
         "arm_bounds": an.arm_inertia_bounds(arm.beta, arm.lengths, n=21),
-        "cmp": an.compare_with_threebody(path),
+        "cmp": compare_with_threebody(path),
         "circle": an.condition_along_circle(np.linspace(-0.69, 0.69, 15)),
     }
 

@@ -1,4 +1,4 @@
-"""The viser 3D view (dualarm.scene3d).
+"""The viser 3D view (dualarm.views.scene3d).
 
 * the server listens on 127.0.0.1 only (read from the kernel's socket table, /proc/net/tcp*),
   on a free port, and stops cleanly (no listener left);
@@ -23,8 +23,8 @@ import pytest
 import zstandard
 
 from dualarm import paper_scenario, simulate
-from dualarm.drawing import arm_points_world
-from dualarm.scene3d import (
+from dualarm.views.drawing import arm_points_world
+from dualarm.views.scene3d import (
     NODE_NAMES,
     Replay,
     Scene3D,

@@ -1,4 +1,4 @@
-"""dualarm.style: the Okabe-Ito palette and rc parameters readable on light and dark pages."""
+"""dualarm.views.style: the Okabe-Ito palette and rc parameters readable on light and dark pages."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from matplotlib import pyplot as plt  # noqa: E402
 from matplotlib import rcParams  # noqa: E402
 from matplotlib.colors import to_hex  # noqa: E402
 
-from dualarm import style  # noqa: E402
+from dualarm.views import style  # noqa: E402
 
 OKABE_ITO = {"#000000", "#e69f00", "#56b4e9", "#009e73", "#f0e442", "#0072b2", "#d55e00", "#cc79a7"}
 

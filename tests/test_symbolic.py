@@ -1,4 +1,4 @@
-"""Tests of dualarm.symbolic: the Lagrange derivation, (34), (35) and Property 2.
+"""Tests of dualarm.checks.symbolic: the Lagrange derivation, (34), (35) and Property 2.
 
 The reference for ``dualarm.arm_dynamics`` is the sympy derivation in the *physical* parameters
 (m, I, l_c, L), lambdified: it never sees beta or the printed (34). The derivation itself is
@@ -12,7 +12,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import dualarm
-from dualarm import symbolic as S
+from dualarm.checks import symbolic as S
 
 PAPER_M = (10.0, 10.0, 2.0)
 PAPER_I = (2.0, 2.0, 0.5)

@@ -1,4 +1,4 @@
-"""The independent three-body model (dualarm.threebody) against the joint-space model (12)-(13).
+"""The three-body model (dualarm.checks.threebody) against the joint-space model (12)-(13).
 
 The three-body model solves the original equations (1), (2), (3), (5), (8)-(9) of the paper with
 the grasp wrenches and f_n as multipliers, using its own arm matrices and Jacobians (from the
@@ -12,8 +12,8 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from dualarm import closed_chain, plant
-from dualarm import symbolic as S
-from dualarm import threebody as tb
+from dualarm.checks import symbolic as S
+from dualarm.checks import threebody as tb
 
 PAPER_LINKS = ((10.0, 10.0, 2.0), (2.0, 2.0, 0.5), (0.5, 0.5, 0.1), (1.0, 1.0, 0.2))
 PAPER_GEOM = np.array([1.0, 1.0, 0.7, 0.5, 9.8])

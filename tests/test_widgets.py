@@ -1,4 +1,4 @@
-"""The gain explorer (dualarm.widgets): its callbacks are plain functions, tested without a kernel.
+"""The gain explorer (dualarm.views.widgets): its callbacks are plain functions, tested bare.
 
 * ``explorer_update`` re-runs with exactly the slider values (checked on the result's
   scenario), draws the dashboard and reports t_max (26) and the measured reaching time;
@@ -25,7 +25,7 @@ import pytest
 from ipywidgets.widgets.widget_link import Link
 
 from dualarm import paper_scenario, reaching_time_bound
-from dualarm.widgets import (
+from dualarm.views.widgets import (
     REACHING_SLIDERS,
     SLIDERS,
     ExplorerOutput,

@@ -1,7 +1,7 @@
 """Regenerate the committed pictures: the start-pose scene for the README and the book intro.
 
 Usage: ``python tools/make_figures.py`` (writes book/images/scene.png). The picture is committed
-so that the README shows it without a build; rerun this after changing dualarm.drawing.
+so that the README shows it without a build; rerun this after changing dualarm.views.drawing.
 """
 
 from __future__ import annotations
@@ -14,9 +14,9 @@ matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
 
-from dualarm.drawing import draw_scene  # noqa: E402
 from dualarm.plant import manifold_state  # noqa: E402
 from dualarm.scenario import desired_motion, paper_scenario  # noqa: E402
+from dualarm.views.drawing import draw_scene  # noqa: E402
 
 OUT = Path(__file__).resolve().parents[1] / "book" / "images" / "scene.png"
 

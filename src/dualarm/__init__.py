@@ -8,10 +8,10 @@ The public names used from outside (kept stable): :func:`arm_dynamics` (Eq. (34)
 
 __version__ = "0.1.0"
 
-from .arm import arm_dynamics
-from .bounds import ReachingBound, reaching_time_bound
-from .scenario import DesiredTrajectory, Gains, Scenario, paper_scenario
-from .simulate import SimResult, simulate, simulate_batch
+from dualarm.arm import arm_dynamics
+from dualarm.bounds import ReachingBound, reaching_time_bound
+from dualarm.scenario import DesiredTrajectory, Gains, Scenario, paper_scenario
+from dualarm.simulate import SimResult, simulate, simulate_batch
 
 __all__ = [
     "arm_dynamics",

@@ -26,8 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .arm import arm_dynamics_kernel
-from .closed_chain import chain_dynamics, grasp_jacobian
+from dualarm.arm import arm_dynamics_kernel
+from dualarm.closed_chain import chain_dynamics, grasp_jacobian
 
 __all__ = [
     "ArmInertiaBounds",
@@ -41,9 +41,6 @@ __all__ = [
     "jq_factors",
     "CircleConditions",
     "condition_along_circle",
-    "ThreeBodyComparison",
-    "compare_with_threebody",
-    "scenario_table",
 ]
 
 
@@ -198,7 +195,7 @@ class PathStates:
 
 def _scenario(scenario):
     if scenario is None:
-        from .scenario import paper_scenario
+        from dualarm.scenario import paper_scenario
 
         return paper_scenario()
     return scenario
@@ -218,8 +215,8 @@ def path_states(scenario=None, t=None) -> PathStates:
     t : array_like, optional
         Times [s]; default 161 samples over [0, 8] s.
     """
-    from .plant import manifold_state
-    from .scenario import desired_motion
+    from dualarm.plant import manifold_state
+    from dualarm.scenario import desired_motion
 
     sc = _scenario(scenario)
     t = np.linspace(0.0, 8.0, 161) if t is None else np.asarray(t, dtype=float).reshape(-1)
@@ -286,8 +283,8 @@ def path_spectra(states: PathStates, system=None) -> PathSpectra:
     system : System, optional
         The plant (default the paper's).
     """
-    from .params import System
-    from .reduced import reduced_dynamics, transformation_jacobian
+    from dualarm.params import System
+    from dualarm.reduced import reduced_dynamics, transformation_jacobian
 
     sysm = System() if system is None else system
     beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
@@ -330,7 +327,7 @@ def jq_factors(q, lengths, geom) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     S those of the choice of coordinates (it depends only on J_c, i.e. on where on the circle
     the object is, and on alpha).
     """
-    from .reduced import transformation_jacobian
+    from dualarm.reduced import transformation_jacobian
 
     A1 = grasp_jacobian(1, q[0:3], lengths[0])
     A2 = grasp_jacobian(2, q[3:6], lengths[1])
@@ -379,9 +376,9 @@ def condition_along_circle(x, system=None) -> CircleConditions:
         Positions [m].
     system : System, optional
     """
-    from .params import System
-    from .plant import manifold_state
-    from .reduced import transformation_jacobian
+    from dualarm.params import System
+    from dualarm.plant import manifold_state
+    from dualarm.reduced import transformation_jacobian
 
     sysm = System() if system is None else system
     d3 = sysm.geometry.d3
@@ -399,161 +396,3 @@ def condition_along_circle(x, system=None) -> CircleConditions:
         out[0, k] = np.linalg.cond(transformation_jacobian(q, sysm.lengths, sysm.geom))
         out[1:, k] = [np.linalg.cond(a) for a in jq_factors(q, sysm.lengths, sysm.geom)]
     return CircleConditions(x=x, jq=out[0], arm1=out[1], arm2=out[2], S=out[3])
-
-
-# --------------------------------------------------------------------------------------------
-# The joint-space model (12) against the three-body model
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class ThreeBodyComparison:
-    """The plant (12) and the three-body model at the same states and torques.
-
-    Attributes
-    ----------
-    t : ndarray (N,)
-    tau : ndarray (N, 6)
-        The joint torques applied [N m].
-    f_chain : ndarray (N, 4)
-        f = [f_int; f_n] as the multipliers of (12) (``dualarm.plant.constrained_accelerations``).
-    f_three : ndarray (N, 4)
-        f_int of (10) from the three-body grasp wrenches F_1, F_2, and its contact multiplier f_n
-        (``dualarm.threebody.threebody_solve``).
-    qdd_error, f_error : ndarray (N,)
-        Relative differences ||a - b|| / ||b|| of the accelerations and of the forces.
-    """
-
-    t: np.ndarray
-    tau: np.ndarray
-    f_chain: np.ndarray
-    f_three: np.ndarray
-    qdd_error: np.ndarray
-    f_error: np.ndarray
-
-
-def compare_with_threebody(
-    states: PathStates, scenario=None, noise: float = 20.0, seed: int = 0
-) -> ThreeBodyComparison:
-    """Solve the joint-space model (12) and the three-body model at each state of a path.
-
-    The torque at each sample is the static torque that would hold the desired force,
-    tau = G(q) + D(q)^T f_d(t) (38), plus independent Gaussian noise of standard deviation
-    ``noise`` [N m] on each joint, so that the forces and accelerations are generic.
-    """
-    from .closed_chain import constraint_jacobian
-    from .plant import constrained_accelerations
-    from .scenario import desired_force
-    from .threebody import threebody_solve
-
-    sc = _scenario(scenario)
-    sysm = sc.system
-    beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
-    rng = np.random.default_rng(seed)
-    n = states.t.size
-    tau = np.empty((n, 6))
-    f_chain = np.empty((n, 4))
-    f_three = np.empty((n, 4))
-    qdd_err = np.empty(n)
-    for k in range(n):
-        q, qd = states.q[k], states.qd[k]
-        _, _, G = chain_dynamics(q, qd, beta, lengths, geom)
-        fd = desired_force(float(states.t[k]), sc.trajectory.vector)
-        tau[k] = G + constraint_jacobian(q, lengths, geom).T @ fd + noise * rng.normal(size=6)
-        qdd, f_chain[k] = constrained_accelerations(q, qd, tau[k], np.zeros(6), beta, lengths, geom)
-        sol = threebody_solve(q, qd, tau[k], beta, lengths, geom)
-        f_three[k] = sol.f
-        qdd_err[k] = np.linalg.norm(qdd - sol.qdd) / np.linalg.norm(sol.qdd)
-    f_err = np.linalg.norm(f_chain - f_three, axis=1) / np.linalg.norm(f_three, axis=1)
-    return ThreeBodyComparison(
-        t=states.t, tau=tau, f_chain=f_chain, f_three=f_three, qdd_error=qdd_err, f_error=f_err
-    )
-
-
-# --------------------------------------------------------------------------------------------
-# Section IV in numbers
-# --------------------------------------------------------------------------------------------
-
-
-def _v(values, fmt: str = "g") -> str:
-    return "[" + ", ".join(format(float(v), fmt) for v in np.ravel(values)) + "]"
-
-
-def scenario_table(scenario=None) -> str:
-    """Every number of the Section IV scenario as a Markdown table (quantity, symbol, value, unit).
-
-    The values are read from the scenario's frozen dataclasses, so the table shows what the code
-    actually uses (change the scenario and the table follows).
-    """
-    sc = _scenario(scenario)
-    sysm, unc, dist, gains, traj = (
-        sc.system,
-        sc.uncertainty,
-        sc.disturbances,
-        sc.gains,
-        sc.trajectory,
-    )
-    links = sysm.arm1.links
-    geo = sysm.geometry
-    w_x, w_f = traj.x_omega / np.pi, traj.fn_omega / np.pi
-    rows = [
-        ("link masses (each robot)", "$m_{i1}, m_{i2}, m_{i3}$", _v([lk.m for lk in links]), "kg"),
-        ("link inertias", "$I_{i1}, I_{i2}, I_{i3}$", _v([lk.I for lk in links]), "kg m²"),
-        ("centres of mass", "$l_{ic1}, l_{ic2}, l_{ic3}$", _v([lk.lc for lk in links]), "m"),
-        ("link lengths", "$L_{i1}, L_{i2}, L_{i3}$", _v([lk.L for lk in links]), "m"),
-        ("lumped parameters (35)", r"$\beta_i$", _v(sysm.arm1.beta, ".4g"), "kg m², kg m"),
-        ("object mass, inertia", "$m_0, I_0$", _v(sysm.obj.beta), "kg, kg m²"),
-        ("bases at $(-d_1, 0)$, $(d_2, 0)$", "$d_1, d_2$", _v([geo.d1, geo.d2]), "m"),
-        ("radius of the circle (37)", "$d_3$", f"{geo.d3:g}", "m"),
-        ("load sharing (10)", r"$\alpha$", f"{geo.alpha:g}", "-"),
-        ("gravity, along $-Y$", "$g$", f"{geo.g:g}", "m/s²"),
-        (
-            "robot disturbance",
-            r"$\tilde f_i(t)$",
-            f"{_v(dist.arm_amplitude)} sin({dist.omega / np.pi:g}π t)",
-            "N, N, N m",
-        ),
-        (
-            "object disturbance",
-            r"$\tilde f_0(t)$",
-            f"{_v(dist.object_amplitude)} sin({dist.omega / np.pi:g}π t)",
-            "N, N, N m",
-        ),
-        (
-            "estimates",
-            r"$\hat\beta_i$; $\hat\beta_0$",
-            f"{_v(unc.beta_hat_arm)}; {_v(unc.beta_hat_object)}",
-            "as $\\beta$",
-        ),
-        (
-            "parameter error bounds (7)",
-            r"$\delta\beta_i$; $\delta\beta_0$",
-            f"{_v(unc.delta_beta_arm)}; {_v(unc.delta_beta_object)}",
-            "as $\\beta$",
-        ),
-        (
-            "disturbance bounds (7)",
-            r"$\delta\tilde f_i$; $\delta\tilde f_0$",
-            f"{_v(unc.delta_f_arm)}; {_v(unc.delta_f_object)}",
-            "N, N, N m",
-        ),
-        ("desired position (38)", "$x_d(t)$", f"{-traj.x_amp:g} cos({w_x:g}π t)", "m"),
-        ("desired orientation (38)", r"$\theta_d(t)$", r"$-\arcsin(x_d / d_3)$", "rad"),
-        ("desired internal force (38)", r"$f_{int,d}$", "[0, 0, 0]", "N, N, N m"),
-        (
-            "desired contact force (38)",
-            "$f_{nd}(t)$",
-            f"{traj.fn_mean:g} {'-' if traj.fn_amp < 0 else '+'} {abs(traj.fn_amp):g} "
-            f"sin({w_f:g}π t)",
-            "N",
-        ),
-        ("force weights (22)", "$K_f$", f"diag{_v(gains.Kf_vector)}", "1/kg"),
-        ("position gains (22)", "$K_p$", f"diag{_v(gains.Kp_vector)}", "1/s"),
-        ("reaching gain (24)", "$R$", f"diag{_v(np.diag(gains.R_matrix))}", "mixed"),
-        ("switching gain (24)", r"$\epsilon$", f"{gains.eps:g}", "as $T$"),
-        ("boundary layers", r"$\Delta$", _v(gains.Delta_vector), "as $s$"),
-        ("control period (our choice)", "$T_s$", f"{sc.Ts * 1e3:g}", "ms"),
-    ]
-    lines = ["| quantity | symbol | value | unit |", "|---|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
-    return "\n".join(lines)

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _validate
-from ._jit import kernel
+from dualarm import _validate
+from dualarm._jit import kernel
 
 __all__ = [
     "forward_kinematics",

@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import kernel
-from ._linalg import dot
-from .arm import (
+from dualarm._jit import kernel
+from dualarm._linalg import dot
+from dualarm.arm import (
     arm_dynamics_kernel,
     arm_jacobian,
     arm_jacobian_dot,

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _validate
+from dualarm import _validate
 
 __all__ = [
     "Link",

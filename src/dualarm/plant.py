@@ -29,11 +29,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _validate
-from ._jit import kernel
-from ._linalg import dot, solve
-from .arm import inverse_kinematics_kernel
-from .closed_chain import (
+from dualarm import _validate
+from dualarm._jit import kernel
+from dualarm._linalg import dot, solve
+from dualarm.arm import inverse_kinematics_kernel
+from dualarm.closed_chain import (
     chain_dynamics,
     chain_dynamics_from_grasps,
     constraint_drift,
@@ -42,7 +42,7 @@ from .closed_chain import (
     grasp_kinematics,
     grasp_kinematics_dot,
 )
-from .reduced import (
+from dualarm.reduced import (
     transformation_jacobian_dot_from_grasps,
     transformation_jacobian_from_grasps,
     transformation_jacobian_inverse,

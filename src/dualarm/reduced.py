@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import kernel
-from ._linalg import dot, inv
-from .closed_chain import (
+from dualarm._jit import kernel
+from dualarm._linalg import dot, inv
+from dualarm.closed_chain import (
     chain_dynamics,
     chain_regressor_from_grasps,
     constraint_jacobian_dot_from_grasps,

@@ -33,12 +33,12 @@ def _e(number, what, functions, tests):
 # fmt: off
 EQUATIONS: tuple[Entry, ...] = (
     _e("1", "dynamics of robot i with the grasp wrench",
-       "arm.arm_dynamics threebody.threebody_system",
+       "arm.arm_dynamics checks.threebody.threebody_system",
        "test_threebody.py::test_three_body_residuals_at_round_off"),
     _e("2", "dynamics of the object",
-       "closed_chain.object_dynamics threebody.threebody_system",
+       "closed_chain.object_dynamics checks.threebody.threebody_system",
        "test_threebody.py::test_three_body_equals_joint_space test_closed_chain.py::test_object_model_36"),
-    _e("3", "F_ei = L_i^T F_i", "closed_chain.grasp_jacobian threebody.threebody_solve",
+    _e("3", "F_ei = L_i^T F_i", "closed_chain.grasp_jacobian checks.threebody.threebody_solve",
        "test_threebody.py::test_three_body_equals_joint_space"),
     _e("4", "L_i, object velocity from the hand velocity", "closed_chain.grasp_jacobian",
        "test_closed_chain.py::test_l_matrices"),
@@ -56,7 +56,7 @@ EQUATIONS: tuple[Entry, ...] = (
        "test_closed_chain.py::test_surface_jacobians test_plant.py::test_multipliers_are_the_physical_forces"),
     _e("10", "internal force", "closed_chain.internal_force",
        "test_closed_chain.py::test_internal_force_10 test_threebody.py::test_three_body_equals_joint_space"),
-    _e("11", "F_1, F_2 from the object dynamics", "threebody.threebody_solve",
+    _e("11", "F_1, F_2 from the object dynamics", "checks.threebody.threebody_solve",
        "test_threebody.py::test_three_body_equals_joint_space"),
     _e("12", "joint-space model of the closed chain", "plant.constrained_accelerations",
        "test_plant.py::test_kkt_solution_satisfies_12_and_the_constraint "
@@ -107,7 +107,7 @@ EQUATIONS: tuple[Entry, ...] = (
        "test_bounds.py::test_t_max_solves_the_comparison_equation"),
     _e("33", "the VSC law in joint space", "vsc.control_torque",
        "test_vsc.py::test_torque_equals_joint_space_form_33"),
-    _e("34", "M, C, G of one arm", "arm.arm_dynamics symbolic.compare_with_paper",
+    _e("34", "M, C, G of one arm", "arm.arm_dynamics checks.symbolic.compare_with_paper",
        "test_symbolic.py::test_eq34_matches_lagrange_entry_by_entry test_symbolic.py::test_arm_dynamics_against_lagrange"),
     _e("35", "base parameters beta_i", "params.arm_beta",
        "test_params.py::test_beta_of_35_with_the_paper_links test_symbolic.py::test_beta_paper_values"),
@@ -131,7 +131,7 @@ def resolve(path: str):
 def as_markdown() -> str:
     """The map as a MyST Markdown table: equation, what it is, functions (linked to their
     entries in the API reference), tests."""
-    from dualarm.apiref import label
+    from dualarm.teaching.apiref import label
 
     rows = ["| Eq. | What | Implemented by | Checked by |", "|---|---|---|---|"]
     for e in EQUATIONS:

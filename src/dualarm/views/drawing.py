@@ -20,10 +20,11 @@ from matplotlib import pyplot as plt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from dualarm import _validate, style
+from dualarm import _validate
 from dualarm.arm import joint_positions
 from dualarm.closed_chain import object_pose_from_arm
 from dualarm.params import System
+from dualarm.views import style
 
 __all__ = ["arm_points_world", "draw_scene"]
 

@@ -2,7 +2,7 @@
 
 Every function takes the numbers a chapter has computed (from :mod:`dualarm.analysis`,
 :mod:`dualarm.bounds`, ...) and returns a matplotlib Figure with axis labels that carry units and
-the paper's symbols, in the book's style (:mod:`dualarm.style`: Okabe-Ito colours, white faces
+the paper's symbols, in the book's style (:mod:`dualarm.views.style`: Okabe-Ito colours, white faces
 that stay readable on a dark page).
 """
 
@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib import pyplot as plt
 from matplotlib.figure import Figure
 
-from dualarm import style
+from dualarm.views import style
 
 __all__ = [
     "desired_task",
@@ -55,7 +55,7 @@ def desired_task(scenario, t_final: float = 8.0) -> Figure:
 def task_snapshots(scenario, times=(0.0, 1.0, 2.0, 3.0, 4.0)) -> Figure:
     """The whole chain at several instants of the desired path, earlier ones faint (chapter 1)."""
     from dualarm.analysis import path_states
-    from dualarm.drawing import draw_scene
+    from dualarm.views.drawing import draw_scene
 
     snap = path_states(scenario, t=times)
     with style.context():
@@ -127,7 +127,7 @@ def parameter_box(beta_true, beta_hat, delta_beta, names) -> Figure:
 def threebody_agreement(cmp) -> Figure:
     """Forces of (12) against the three-body model, and the relative differences (chapter 3).
 
-    ``cmp`` from :func:`dualarm.analysis.compare_with_threebody`.
+    ``cmp`` from :func:`dualarm.checks.compare.compare_with_threebody`.
     """
     with style.context():
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8))

@@ -12,7 +12,7 @@ One palette and one set of rc parameters for every figure, so that the chapters 
 Use :func:`use` once per notebook (it changes matplotlib's global rc parameters) or
 :func:`context` around a single figure::
 
-    from dualarm import style
+    from dualarm.views import style
     style.use()
     fig, ax = plt.subplots()
     ax.plot(t, x, color=style.ROLE["desired"], label="desired")

@@ -1,7 +1,7 @@
 """The paper's figures from a :class:`~dualarm.simulate.SimResult`: one function per figure.
 
 Every function takes a result (and optionally axes) and returns a matplotlib Figure; nothing is
-computed here that the library does not already compute. Figures use :mod:`dualarm.style`
+computed here that the library does not already compute. Figures use :mod:`dualarm.views.style`
 (Okabe-Ito colours, white face so they read on light and dark pages) and the paper's symbols
 with units.
 """
@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from dualarm import style
 from dualarm.bounds import ReachingBound, reaching_envelope
 from dualarm.simulate import SimResult
+from dualarm.views import style
 
 __all__ = [
     "fig3_tracking_error",

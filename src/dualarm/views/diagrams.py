@@ -22,9 +22,10 @@ from matplotlib import pyplot as plt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from dualarm import _validate, style
+from dualarm import _validate
 from dualarm.arm import joint_positions
 from dualarm.params import ArmParams
+from dualarm.views import style
 
 __all__ = ["draw_arm", "drawn_points"]
 

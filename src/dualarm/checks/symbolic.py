@@ -15,7 +15,7 @@ first principles, independently of :mod:`dualarm.arm`:
 * the forward kinematics :math:`x^i` of Section IV, its Jacobian :math:`J_i` of (1) and
   :math:`\\dot J_i`;
 * cached numeric (``lambdify``) versions of all of the above, used by
-  :mod:`dualarm.threebody` and by the tests.
+  :mod:`dualarm.checks.threebody` and by the tests.
 
 Every derivation is cached (``functools.lru_cache``): the first call takes a fraction of a
 second, later calls are free.
@@ -54,7 +54,6 @@ __all__ = [
     "paper_eq34",
     "compare_with_paper",
     "paper_eq34_confirmed",
-    "comparison_markdown",
     "mdot_minus_2c",
     "skew_symmetry_residual",
     "forward_kinematics_expr",
@@ -450,23 +449,6 @@ def paper_eq34_confirmed() -> bool:
     See :func:`compare_with_paper` for the entry-by-entry table.
     """
     return all(c.matches for c in compare_with_paper())
-
-
-def comparison_markdown() -> str:
-    """The entry-by-entry comparison of (34) as a Markdown table (for the book).
-
-    Returns
-    -------
-    str
-        One row per entry: the name, the printed entry in LaTeX, and "confirmed" or the
-        non-zero difference.
-    """
-    rows = ["| entry | printed in (34) | Lagrange derivation |", "|---|---|---|"]
-    for c in compare_with_paper():
-        verdict = "confirmed" if c.matches else f"differs by ${sp.latex(c.difference)}$"
-        label, index = c.name.split("_")
-        rows.append(f"| ${label}_{{{index}}}$ | ${sp.latex(c.printed)}$ | {verdict} |")
-    return "\n".join(rows)
 
 
 def mdot_minus_2c(which: str = "derived") -> sp.Matrix:

@@ -18,7 +18,7 @@ The plane of motion OXY of the paper is viser's XY plane (z = 0), with +Y up (gr
 :func:`start_server` binds to 127.0.0.1 only, on a free port; :func:`record` writes a
 recording (the bytes of a ``.viser`` file) and :func:`recording_html` / :func:`show_recording`
 give a self-contained player that replays it in a static page with no server and no network.
-The kinematics come from :func:`dualarm.drawing.arm_points_world`; nothing is recomputed here.
+The kinematics come from :func:`dualarm.views.drawing.arm_points_world`; nothing is recomputed here.
 """
 
 from __future__ import annotations
@@ -31,10 +31,10 @@ import threading
 
 import numpy as np
 
-from dualarm import style
-from dualarm.drawing import arm_points_world
 from dualarm.params import System
 from dualarm.simulate import SimResult
+from dualarm.views import style
+from dualarm.views.drawing import arm_points_world
 
 __all__ = [
     "NODE_NAMES",

@@ -29,7 +29,7 @@ The reaching explorer of the chapter on Theorem 1 (:func:`reaching_explorer`) ha
 R (a factor on the base R, so on lambda_min(R)), eps and Delta only. A release re-simulates a
 short reaching run (:func:`reaching_update`: the object 5 cm off its path, about 1.1 t_max of
 simulated time) and redraws ||s(t)|| against the corrected envelope (28), the bound t_max of
-(26) and the measured reaching time (:func:`dualarm.plots.reaching_phase`). Its static
+(26) and the measured reaching time (:func:`dualarm.views.plots.reaching_phase`). Its static
 counterpart :func:`reaching_grid` holds precomputed runs on an R x eps grid.
 """
 
@@ -46,16 +46,17 @@ import ipywidgets as w
 import numpy as np
 from matplotlib.figure import Figure
 
-from dualarm import _validate, style
+from dualarm import _validate
 from dualarm.bounds import (
     ReachingBound,
     measured_reaching_time,
     reaching_envelope,
     reaching_time_bound,
 )
-from dualarm.plots import reaching_phase
 from dualarm.scenario import Scenario, paper_scenario
 from dualarm.simulate import SimResult, simulate
+from dualarm.views import style
+from dualarm.views.plots import reaching_phase
 
 __all__ = [
     "SLIDERS",
@@ -718,7 +719,7 @@ class ReachingOutput:
         max ||s(t)|| / envelope (28) (corrected) over the reaching phase; <= 1 means the
         envelope holds (nan when there is no reaching phase).
     figure : matplotlib Figure or None
-        :func:`dualarm.plots.reaching_phase`.
+        :func:`dualarm.views.plots.reaching_phase`.
     png : bytes
     message : str
     ok : bool
@@ -753,7 +754,7 @@ def reaching_update(
     Computes the bound t_max of (26)-(27) (path method: k_r', k_r'' from the eigenvalues of H
     along the path), simulates the closed loop for ``t_final`` s, measures the reaching time
     and the ratio of ||s(t)|| to the corrected envelope (28), and draws
-    :func:`dualarm.plots.reaching_phase`.
+    :func:`dualarm.views.plots.reaching_phase`.
 
     Parameters
     ----------
@@ -824,7 +825,7 @@ class ReachingExplorer(_SliderExplorer[ReachingOutput]):
     sliders : dict[str, ipywidgets.FloatLogSlider]
         By key of :data:`REACHING_SLIDERS`; released-only (``continuous_update=False``).
     image : ipywidgets.Image
-        :func:`dualarm.plots.reaching_phase`, replaced in place on every update.
+        :func:`dualarm.views.plots.reaching_phase`, replaced in place on every update.
     status : ipywidgets.HTML
         The message of the last update.
     reset_button : ipywidgets.Button

@@ -19,8 +19,8 @@ MODULES = (
     "closed_chain",
     "reduced",
     "plant",
-    "symbolic",
-    "threebody",
+    "checks.symbolic",
+    "checks.threebody",
     "scenario",
     "vsc",
     "simulate",
@@ -29,16 +29,18 @@ MODULES = (
     "chattering",
     "montecarlo",
     "analysis",
-    "exercises",
-    "plots",
-    "modelplots",
-    "drawing",
-    "diagrams",
-    "style",
-    "widgets",
-    "scene3d",
-    "eqmap",
-    "apiref",
+    "checks.compare",
+    "teaching.tables",
+    "teaching.exercises",
+    "views.plots",
+    "views.modelplots",
+    "views.drawing",
+    "views.diagrams",
+    "views.style",
+    "views.widgets",
+    "views.scene3d",
+    "teaching.eqmap",
+    "teaching.apiref",
 )
 
 
@@ -66,7 +68,8 @@ def public_names(module: str) -> list[str]:
 def label(module: str, name: str) -> str:
     """The cross-reference label of ``dualarm.<module>.<name>`` on the API page."""
     # Sphinx lowercases labels: mark capitals so that Replay and replay stay apart
-    return f"api-{module}-" + "".join(f"-{c.lower()}" if c.isupper() else c for c in name)
+    tail = "".join(f"-{c.lower()}" if c.isupper() else c for c in name)
+    return f"api-{module.replace('.', '-')}-{tail}"
 
 
 def _signature(obj) -> str:

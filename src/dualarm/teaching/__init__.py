@@ -1,0 +1,1 @@
+"""Teaching scaffolding: exercise self-checks, the equation map and the API page generator."""
