@@ -179,7 +179,7 @@ def test_ch4_property4_ratio(ratio):
     _wrong(ex.check_ch4_property4_ratio(None))
 
 
-# ---------------------------------------------------------------- part II (chapters 5, 6, 8, 9)
+# ---------------------------------------------------------------- part II (chapters 6, 6, 8, 9)
 
 
 def test_ch5_kf_limit():

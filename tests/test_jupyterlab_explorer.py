@@ -3,7 +3,7 @@
 The server is the session's ``jupyterlab`` fixture (tests/conftest.py): JupyterLab started as
 the README says (``JUPYTER_CONFIG_PATH=.jupyter jupyter lab``) on 127.0.0.1 with a token, the
 user's own settings kept out of the way. Headless Chromium opens JupyterLab in a workspace of
-its own (no tabs left by earlier tests), opens book/07_simulation.md as a notebook, runs it
+its own (no tabs left by earlier tests), opens book/08_simulation.md as a notebook, runs it
 down to the explorer's cell, then moves the explorer's K_p slider with the keyboard (a release:
 the sliders have ``continuous_update=False``) and waits until the status line and the dashboard
 image change. The time from the key press to the new image is printed (``-s`` shows it) and
@@ -17,7 +17,7 @@ import time
 
 import pytest
 
-CHAPTER = "07_simulation.md"
+CHAPTER = "08_simulation.md"
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(900)]
 

@@ -9,7 +9,7 @@
   to the paper's values with a single re-run;
 * the static grid: precomputed panels switched by a slider through a front-end link (so it
   works in the static HTML book without a kernel);
-* the reaching explorer of chapter 6: t_max (26) and the measured reaching time move the right
+* the reaching explorer of chapter 7: t_max (26) and the measured reaching time move the right
   way with R, eps and Delta, every update draws a new figure, the UI re-runs on release, the
   static R x eps grid has one panel per pair, and bad values raise naming the parameter.
 """
@@ -158,7 +158,7 @@ def test_static_grid_links_slider_and_panels():
     assert not math.isnan(grid.outputs[0].t_max)
 
 
-# --- the reaching explorer (chapter 6) -----------------------------------------------------
+# --- the reaching explorer (chapter 7) -----------------------------------------------------
 
 
 @pytest.fixture(scope="module")
