@@ -85,7 +85,7 @@ def test_path_states_on_manifold_and_on_the_desired_path(states):
         )
     # (38) at t = 0: x_d = -0.5, theta_d = -asin(-0.5 / 0.7)
     np.testing.assert_allclose(states.rp[0], [-0.5, np.arcsin(0.5 / 0.7)], atol=1e-14)
-    # elbow up in both robots' own frames (DESIGN.md section 1)
+    # elbow up in both robots' own frames (CONTRIBUTING.md, Conventions)
     assert np.all(states.q[:, 1] < 0) and np.all(states.q[:, 4] < 0)
 
 

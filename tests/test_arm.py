@@ -51,7 +51,7 @@ def teardown_module():
 
 
 def test_public_signature():
-    """DESIGN.md section 4: dualarm.arm_dynamics(q, qd, beta, lengths, g) -> (M, C, G)."""
+    """The public dualarm.arm_dynamics(q, qd, beta, lengths, g) -> (M, C, G), one arm."""
     assert dualarm.arm_dynamics is arm_dynamics
     assert list(inspect.signature(dualarm.arm_dynamics).parameters) == [
         "q",

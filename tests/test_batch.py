@@ -2,7 +2,7 @@
 
 * ``simulate_batch`` runs every scenario through the same compiled kernel as ``simulate``, so a
   batch with different gains and plant parameters must reproduce the single runs to round-off
-  (the issue asks for <= 1e-12 relative; in fact they are identical).
+  (required: <= 1e-12 relative; in fact they are identical).
 * The compiled kernels (numba, with the loop forms of ``dualarm._linalg``) must reproduce the
   plain-Python functions (``DUALARM_NO_JIT=1``: the per-equation functions run by numpy) to
   round-off: a short closed-loop run in a subprocess without the JIT is compared with the

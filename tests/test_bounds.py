@@ -25,7 +25,7 @@ def reaching_run():
 
 
 def test_property4_upper_bound_as_printed_is_not_an_upper_bound():
-    """DESIGN §2 item 7: max(k_1'', k_2'') leaves out alpha A_i^T M_0 A_i."""
+    """Erratum 7 of the ledger: max(k_1'', k_2'') leaves out alpha A_i^T M_0 A_i."""
     b = inertia_bounds(SC)
     assert b.kq_hi > 2.0 * b.kq_hi_paper
     assert b.kq_lo >= b.kq_lo_paper  # the lower bound of Property 4 is valid
@@ -92,7 +92,7 @@ def test_norm_s_below_corrected_envelope(reaching_run):
 
 
 def test_envelope_as_printed_fails_at_t0():
-    """DESIGN §2 item 6: with sqrt(2/k_r'') the bound (28) is below ||s(0)|| already."""
+    """Erratum 6 of the ledger: with sqrt(2/k_r'') the bound (28) is below ||s(0)|| already."""
     rb = reaching_time_bound(SC)
     assert np.linalg.norm(rb.s0) > reaching_envelope(0.0, rb, printed=True)
     assert np.linalg.norm(rb.s0) <= reaching_envelope(0.0, rb)

@@ -171,7 +171,7 @@ def ratio():
 
 
 def test_ch4_property4_ratio(ratio):
-    assert 2.0 < ratio < 3.0  # DESIGN.md section 2, item 7: "more than twice"
+    assert 2.0 < ratio < 3.0  # erratum 7 of the ledger: "more than twice"
     _ok(ex.check_ch4_property4_ratio(ratio))
     _ok(ex.check_ch4_property4_ratio(round(ratio, 2)))
     _wrong(ex.check_ch4_property4_ratio(1.0 / ratio))

@@ -1,4 +1,4 @@
-"""The sampled force loop (DESIGN §3): prediction against the real controller and plant."""
+"""The sampled force loop (CONTRIBUTING.md, Conventions): prediction against the real controller and plant."""
 
 from dataclasses import replace
 

@@ -35,7 +35,7 @@ def links(draw):
 
 
 def _arm_dynamics():
-    """The public ``dualarm.arm_dynamics`` (DESIGN.md section 4)."""
+    """The public ``dualarm.arm_dynamics`` (kept stable for callers outside the package)."""
     f = getattr(dualarm, "arm_dynamics", None)
     if f is None:  # not re-exported yet: test the module function, and fail test_public_name
         from dualarm.arm import arm_dynamics as f

@@ -183,7 +183,7 @@ class PathStates:
     rp, rpd : ndarray (N, 2)
         r_pd = [x_d, theta_d] [m, rad] and its rate [m/s, rad/s].
     q, qd : ndarray (N, 6)
-        The joint angles and rates of both robots (elbow up, DESIGN.md section 1).
+        The joint angles and rates of both robots (elbow up; CONTRIBUTING.md, Conventions).
     """
 
     t: np.ndarray

@@ -179,7 +179,7 @@ def inverse_kinematics(xe, Li, elbow="up"):
         Link lengths [m], > 0.
     elbow : {"up", "down"}
         "up" gives q_i2 < 0 (the elbow above the line base-wrist for an arm reaching forward),
-        the design choice of DESIGN.md section 1; "down" gives q_i2 > 0.
+        the default of the scenario (CONTRIBUTING.md, Conventions); "down" gives q_i2 > 0.
 
     Returns
     -------
@@ -272,7 +272,7 @@ def arm_dynamics_kernel(qi, qdi, beta_i, Li, g):
 def arm_dynamics(q, qd, beta, lengths, g):
     """Inertia matrix, Christoffel-form Coriolis matrix and gravity of ONE arm, Eq. (34).
 
-    Public, validated entry point (DESIGN.md section 4); the model itself is
+    Public, validated entry point (kept stable for callers outside the package); the model itself is
     :func:`arm_dynamics_kernel`.
 
     Parameters
@@ -313,7 +313,7 @@ def arm_regressor(qi, qdi, qdd_eq, qd_eq, Li, g):
     """Regressor Y_i (3, 6) with M_i qdd_eq + C_i(q, qd) qd_eq + G_i = Y_i beta_i, Eq. (6).
 
     Written out by substituting (34) into the left-hand side of (6), column by column (one
-    column per beta_ij); the actual rates ``qdi`` enter through C_i(q, qd) (DESIGN.md 2.4).
+    column per beta_ij); the actual rates ``qdi`` enter through C_i(q, qd) (the reproduction ledger, erratum 4).
     """
     L1 = Li[0]
     L2 = Li[1]

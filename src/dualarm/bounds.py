@@ -1,6 +1,6 @@
 """Eigenvalue bounds (Properties 1, 4, 7) and the reaching-time bound of Theorem 1, Eqs. (26)-(28).
 
-Two slips of the paper matter here (DESIGN §2, items 6-7):
+Two slips of the paper matter here (errata 6 and 7 of the book's reproduction ledger):
 
 * Property 4's k_q'' = max(k_1'', k_2'') leaves out the object term alpha A_i^T M_0 A_i, so it is
   not an upper bound of M. :func:`inertia_bounds` reports it beside the true extreme eigenvalues.

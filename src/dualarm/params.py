@@ -4,7 +4,7 @@ The model kernels never see these objects: each container turns into the plain a
 internal API through a property (``.beta``, ``.lengths``, ``.vector``, ``.geom``). Defaults are
 the paper's values (Section IV); SI units throughout (kg, m, s, rad, N, N m).
 
-Orderings (DESIGN.md section 1):
+Orderings (CONTRIBUTING.md, Conventions):
 
 * ``beta`` (14,) = [m0, I0, beta_1 (6), beta_2 (6)] (Property 6),
 * ``lengths`` (2, 3) = [[L11, L12, L13], [L21, L22, L23]],

@@ -1,14 +1,14 @@
 """The true constrained dynamics of the two arms, the object and the circle (12)-(14).
 
-How the plant is integrated (the choice the issue asks for)
------------------------------------------------------------
+How the plant is integrated
+---------------------------
 The physics is the index-3 DAE (12) with Phi(q) = 0. At every state we solve the KKT system
 
     [M   D^T] [qdd]   [tau - C qd - G - f~]
     [D    0 ] [ f ] = [     -Ddot qd       ]                                   (12)-(14)
 
 which gives the accelerations and, as its multipliers, the physical forces
-f = [f_int; f_n] (DESIGN.md 1), see :func:`constrained_accelerations`.
+f = [f_int; f_n] (CONTRIBUTING.md, Conventions), see :func:`constrained_accelerations`.
 
 We do *not* integrate q, qd (6 + 6 states) with these accelerations: D qdd + Ddot qd = 0 only
 keeps Phi-ddot = 0, so round-off and integrator error make Phi(q) and D qd drift linearly and

@@ -23,7 +23,7 @@ Unknowns (16): :math:`\\ddot q_1, \\ddot q_2` (3 each), :math:`\\ddot p` (3), :m
 Nothing here uses :mod:`dualarm.arm`, :mod:`dualarm.closed_chain` or :mod:`dualarm.plant`: the arm
 matrices, Jacobians and :math:`\\dot J_i` come from the sympy derivation in
 :mod:`dualarm.checks.symbolic` (Lagrangian, then lambdified), and the object and circle terms are
-written out below. Conventions are those of DESIGN.md section 1: robot 1's base at
+written out below. Conventions are those of CONTRIBUTING.md, Conventions: robot 1's base at
 :math:`(-d_1, 0)`, robot 2's at :math:`(+d_2, 0)` with a mirrored frame, so
 :math:`p = [x_{e1} - d_1, y_{e1}, \\theta_1] = [d_2 - x_{e2}, y_{e2}, -\\theta_2]`.
 """

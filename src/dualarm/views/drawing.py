@@ -5,7 +5,7 @@
 * the constraint surface, a disc of radius d3 centred at O (37);
 * robot 1 with its base at (-d1, 0) and its own frame (x_1 along +X), robot 2 with its base at
   (+d2, 0) and its mirrored frame (x_2 along -X): a point (x, y) of robot 2's own frame is the
-  world point (d2 - x, y) (Section IV, DESIGN section 1);
+  world point (d2 - x, y) (Section IV; CONTRIBUTING.md, Conventions);
 * each arm's links, joints and a gripper at the tip, and the grasped object with its frame.
 
 The kinematics come from the model (:func:`dualarm.arm.joint_positions`,
