@@ -1,4 +1,5 @@
-"""The sampled force loop (CONTRIBUTING.md, Conventions): prediction against the real controller and plant."""
+"""The sampled force loop (CONTRIBUTING.md, Conventions): prediction against the real controller
+and plant."""
 
 from dataclasses import replace
 

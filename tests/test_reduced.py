@@ -161,8 +161,9 @@ def test_transformed_equation_18(state, qdd, beta):
 
 @pytest.mark.parametrize("elbow", ELBOWS)
 def test_jq_well_conditioned_along_the_paper_path(elbow):
-    """CONTRIBUTING.md, Conventions (elbow choice): on x_d(t) = -0.5 cos(pi t / 4), theta = theta_d, J_q stays nonsingular for all
-    four elbow choices; with both elbows up the elbows are above the bases."""
+    """The elbow choice (CONTRIBUTING.md, Conventions): on x_d(t) = -0.5 cos(pi t / 4),
+    theta = theta_d, J_q stays nonsingular for all four elbow choices; with both elbows up the
+    elbows are above the bases."""
     worst = 0.0
     for x in np.linspace(-0.5, 0.5, 101):
         q, _ = manifold_state([x, tangent_angle(x)], [0.0, 0.0], LENGTHS, GEOM, elbow=elbow)
@@ -191,7 +192,8 @@ def test_start_pose():
 @settings(max_examples=20, deadline=None)
 @given(st.floats(-0.6, 0.6))
 def test_psi_off_manifold_is_the_alpha_average(x):
-    """The choice of CONTRIBUTING.md, Conventions: r_p = [x, theta] of alpha Phi_1 + (1 - alpha) Phi_2."""
+    """The choice of CONTRIBUTING.md, Conventions: r_p = [x, theta] of alpha Phi_1 + (1 - alpha)
+    Phi_2."""
     q, _ = manifold_state([x, tangent_angle(x)], [0.0, 0.0], LENGTHS, GEOM)
     q = q + np.array([0.01, -0.02, 0.03, 0.0, 0.01, 0.0])
     p1 = cc.object_pose_from_arm(1, q[:3], LENGTHS[0], GEOM)

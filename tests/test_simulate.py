@@ -100,8 +100,9 @@ def test_initial_error_starts_off_the_path():
 
 
 def test_sgn_in_the_sampled_loop_is_reported_not_raised():
-    """The ideal sgn law with the force sampled at 1 ms diverges (CONTRIBUTING.md, Conventions): the run must stop
-    with success False and a message naming the time and the cause, never NaN or an exception."""
+    """The ideal sgn law with the force sampled at 1 ms diverges (CONTRIBUTING.md, Conventions):
+    the run must stop with success False and a message naming the time and the cause, never NaN
+    or an exception."""
     sc = replace(paper_scenario(), gains=replace(paper_scenario().gains, switching="sgn"))
     r = simulate(sc, 1.0)
     assert not r.success

@@ -313,7 +313,8 @@ def arm_regressor(qi, qdi, qdd_eq, qd_eq, Li, g):
     """Regressor Y_i (3, 6) with M_i qdd_eq + C_i(q, qd) qd_eq + G_i = Y_i beta_i, Eq. (6).
 
     Written out by substituting (34) into the left-hand side of (6), column by column (one
-    column per beta_ij); the actual rates ``qdi`` enter through C_i(q, qd) (the reproduction ledger, erratum 4).
+    column per beta_ij); the actual rates ``qdi`` enter through C_i(q, qd) (the reproduction
+    ledger, erratum 4).
     """
     L1 = Li[0]
     L2 = Li[1]

@@ -1,7 +1,8 @@
 """The closed chain: object (36), grasp relations (3)-(5), circle (8)-(9), (37), joint-space
 model (12)-(16).
 
-All functions are model kernels (numba-friendly numpy, no checks). Conventions (CONTRIBUTING.md, Conventions):
+All functions are model kernels (numba-friendly numpy, no checks). Conventions (as in
+CONTRIBUTING.md, Conventions):
 
 * q = [q_1; q_2] (6,), each robot's joint angles in its own base frame.
 * lengths (2, 3), geom = [d1, d2, d3, alpha, g] (5,), beta = [m0, I0, beta_1, beta_2] (14,).

@@ -1,4 +1,4 @@
-"""The sampled force loop created by "+ B f" in (24) (CONTRIBUTING.md, Conventions: the sampled loop).
+"""The sampled force loop created by "+ B f" in (24) (CONTRIBUTING.md, Conventions).
 
 At a sampling instant the controller uses the measured force f_m = f(t_k-) twice: in "+ B f" and
 in e_f = f_m - f_d inside r_eq'' = [-K_f e_f; ...]. Partition the reduced model (18) with true H

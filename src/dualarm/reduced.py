@@ -3,11 +3,11 @@
 All functions are model kernels (numba-friendly numpy, no checks); argument conventions as in
 :mod:`dualarm.closed_chain`.
 
-Choice (CONTRIBUTING.md, Conventions): the paper only says r_p = [x, theta]. Off the constraint manifold the two
-robots disagree about the object pose, so we take x and theta from the alpha-weighted average
-alpha Phi_1(q_1) + (1 - alpha) Phi_2(q_2). It is symmetric, consistent with the weighting of
-(13)-(14), and gives J_q a closed-form inverse (:func:`transformation_jacobian_inverse`). On the
-manifold every choice gives the same r_p.
+Choice (CONTRIBUTING.md, Conventions): the paper only says r_p = [x, theta]. Off the constraint
+manifold the two robots disagree about the object pose, so we take x and theta from the
+alpha-weighted average alpha Phi_1(q_1) + (1 - alpha) Phi_2(q_2). It is symmetric, consistent
+with the weighting of (13)-(14), and gives J_q a closed-form inverse
+(:func:`transformation_jacobian_inverse`). On the manifold every choice gives the same r_p.
 """
 
 from __future__ import annotations
