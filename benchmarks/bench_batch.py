@@ -3,7 +3,7 @@ different gains and plant parameters (one simulate_batch call), and the peak mem
 
 Run:  python benchmarks/bench_batch.py [--repeat N] [--runs 64] [--t-final 8]
 
-Targets (issue 6, a 2-core machine): one run <= 0.3 s, the batch of 64 <= 5 s, one run < 200 MB.
+Targets (a 2-core machine): one run <= 0.3 s, the batch of 64 <= 5 s, one run < 200 MB.
 The peak memory of one run is measured in a fresh process (import + one 8 s run), the batch's in
 this process. CPU time is printed beside wall time: on a shared machine the wall time of the
 batch also measures the other processes.
