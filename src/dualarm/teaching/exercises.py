@@ -1,5 +1,7 @@
 """Self-checks for the exercises at the end of the book's chapters.
 
+Each checker is named for what it checks, not for the chapter it belongs to.
+
 Each ``check_*`` function takes the reader's answer, compares it with the value computed by
 ``dualarm`` (within a stated tolerance) and returns a :class:`CheckResult`: truthy when the answer
 is right, and shown in a notebook as one line that says *right* or *wrong* and why. The functions
@@ -12,30 +14,41 @@ out by hand.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from math import asin, isclose, sqrt
+from dataclasses import dataclass, replace
+from math import asin, isclose, log, sqrt
 
 import numpy as np
 
+from dualarm.analysis import arm_inertia_bounds, condition_along_circle
+from dualarm.bounds import (
+    inertia_bounds,
+    path_configurations,
+    reaching_envelope,
+    reaching_time_bound,
+)
+from dualarm.forceloop import force_loop
+from dualarm.params import ArmParams, Geometry, ObjectParams, Uncertainty
+from dualarm.scenario import Gains, paper_scenario
+
 __all__ = [
     "CheckResult",
-    "check_ch1_robot2_pose",
-    "check_ch1_peak_contact",
-    "check_ch2_beta",
-    "check_ch2_inertia_bounds",
-    "check_ch2_edge_parameters",
-    "check_ch3_static_grasp",
-    "check_ch3_dof",
-    "check_ch4_condition_top",
-    "check_ch4_singular_x",
-    "check_ch4_property4_ratio",
-    "check_ch5_kf_limit",
-    "check_ch6_t_max_doubled_R",
-    "check_ch8_precision",
-    "check_ch8_settling",
-    "check_ch9_margin",
-    "check_ch7_fn_error",
-    "check_ch10_envelope",
+    "check_robot2_pose",
+    "check_peak_contact_force",
+    "check_tool_arm_beta",
+    "check_arm_inertia_bounds",
+    "check_edge_parameters",
+    "check_static_grasp",
+    "check_closed_chain_dof",
+    "check_jq_condition_at_top",
+    "check_jq_singular_x",
+    "check_property4_ratio",
+    "check_kf_limit",
+    "check_t_max_doubled_R",
+    "check_guaranteed_precision",
+    "check_settling_time",
+    "check_monte_carlo_margin",
+    "check_contact_force_error",
+    "check_reaching_envelope",
 ]
 
 
@@ -102,14 +115,8 @@ def _compare_vector(a, expected, rtol: float, atol: float, names, hint: str) -> 
 
 
 # --------------------------------------------------------------------------------------------
-# Chapter 1: the problem
+# The problem: frames and the desired force
 # --------------------------------------------------------------------------------------------
-
-
-def _geometry():
-    from dualarm.params import Geometry
-
-    return Geometry()
 
 
 def robot2_pose_at_start() -> np.ndarray:
@@ -118,15 +125,15 @@ def robot2_pose_at_start() -> np.ndarray:
     The object starts at the desired pose of (38): x_d(0) = -0.5 m on the circle of radius d3,
     theta_d(0) = -asin(x_d(0)/d3); Section IV's relation p = [d2 - x_e2, y_e2, -theta_2] inverted.
     """
-    geo = _geometry()
+    geo = Geometry()
     x = -0.5
     y = sqrt(geo.d3**2 - x**2)
     theta = -asin(x / geo.d3)
     return np.array([geo.d2 - x, y, -theta])
 
 
-def check_ch1_robot2_pose(answer) -> CheckResult:
-    """Exercise 1.1: robot 2's end-effector pose [x_e2 (m), y_e2 (m), theta_2 (rad)] at t = 0,
+def check_robot2_pose(answer) -> CheckResult:
+    """Robot 2's end-effector pose [x_e2 (m), y_e2 (m), theta_2 (rad)] at t = 0,
     in robot 2's own base frame. Tolerance 1e-3 relative (1e-3 absolute)."""
     a = _as_vector(answer, 3, "a list [x_e2, y_e2, theta_2] (m, m, rad)")
     if isinstance(a, CheckResult):
@@ -162,8 +169,8 @@ def peak_contact_force() -> tuple[float, float]:
     return 75.0, 1.0
 
 
-def check_ch1_peak_contact(magnitude, time) -> CheckResult:
-    """Exercise 1.2: the largest magnitude of the desired contact force f_nd(t) of (38) (N), and the
+def check_peak_contact_force(magnitude, time) -> CheckResult:
+    """The largest magnitude of the desired contact force f_nd(t) of (38) (N), and the
     first time t > 0 at which it is reached (s). Tolerance 1e-3 relative."""
     m = _as_float(magnitude, "a number: the largest |f_nd| in N")
     if isinstance(m, CheckResult):
@@ -199,15 +206,12 @@ def check_ch1_peak_contact(magnitude, time) -> CheckResult:
 
 
 # --------------------------------------------------------------------------------------------
-# Chapter 2: one arm
+# One arm: the parameters beta_i and Property 1
 # --------------------------------------------------------------------------------------------
 
 
 def tool_arm_beta() -> np.ndarray:
     """beta_i of (35) for the paper's arm with the third link's mass doubled (m_i3 = 4 kg)."""
-    from dataclasses import replace
-
-    from dualarm.params import ArmParams
 
     arm = ArmParams()
     links = list(arm.links)
@@ -215,8 +219,8 @@ def tool_arm_beta() -> np.ndarray:
     return np.asarray(replace(arm, links=tuple(links)).beta, dtype=float)
 
 
-def check_ch2_beta(answer) -> CheckResult:
-    """Exercise 2.1: beta_i = [beta_i1, ..., beta_i6] of (35) when a tool doubles the mass of the
+def check_tool_arm_beta(answer) -> CheckResult:
+    """Beta_i = [beta_i1, ..., beta_i6] of (35) when a tool doubles the mass of the
     third link (m_i3 = 4 kg, its centre of mass still at l_ic3 = 0.1 m, I_i3 unchanged).
     Tolerance 1e-3 relative."""
     a = _as_vector(answer, 6, "a list of the six numbers beta_i1 ... beta_i6")
@@ -224,7 +228,6 @@ def check_ch2_beta(answer) -> CheckResult:
         return a
     expected = tool_arm_beta()
     names = [f"beta_i{k}" for k in range(1, 7)]
-    from dualarm.params import ArmParams
 
     if np.allclose(a, np.asarray(ArmParams().beta), rtol=1e-3):
         return CheckResult(
@@ -243,12 +246,12 @@ def check_ch2_beta(answer) -> CheckResult:
     )
 
 
-def check_ch2_inertia_bounds(
+def check_arm_inertia_bounds(
     k_lo, k_hi, expected: tuple[float, float] | None = None
 ) -> CheckResult:
-    """Exercise 2.2: the constants k_i' and k_i'' of Property 1 (kg m^2) over the whole joint space,
-    for the arm of exercise 2.1 (the third link's mass doubled). Tolerance 1 % relative (a grid
-    of about 20 points per angle is enough)."""
+    """The constants k_i' and k_i'' of Property 1 (kg m^2) over the whole joint space,
+    for the arm of :func:`check_tool_arm_beta` (the third link's mass doubled). Tolerance 1 %
+    relative (a grid of about 20 points per angle is enough)."""
     lo = _as_float(k_lo, "a number: k_i' (kg m^2)")
     if isinstance(lo, CheckResult):
         return lo
@@ -256,8 +259,6 @@ def check_ch2_inertia_bounds(
     if isinstance(hi, CheckResult):
         return hi
     if expected is None:
-        from dualarm.analysis import arm_inertia_bounds
-
         b = arm_inertia_bounds(tool_arm_beta(), np.array([1.0, 1.0, 0.2]))
         expected = (b.k_lo, b.k_hi)
     e_lo, e_hi = expected
@@ -272,8 +273,6 @@ def check_ch2_inertia_bounds(
             "stretched arm q_i2 = q_i3 = 0, a spread of a factor "
             f"{e_hi / e_lo:.0f}.",
         )
-    from dualarm.analysis import arm_inertia_bounds
-    from dualarm.params import ArmParams
 
     arm = ArmParams()
     paper = arm_inertia_bounds(arm.beta, arm.lengths)
@@ -281,7 +280,7 @@ def check_ch2_inertia_bounds(
         return CheckResult(
             False,
             f"k_i'' = {hi:.4g} is the paper's arm; use beta_i of the arm "
-            "with the tool (exercise 2.1).",
+            "with the tool (m_i3 = 4 kg).",
         )
     msg = []
     if not ok_lo:
@@ -295,7 +294,6 @@ def check_ch2_inertia_bounds(
 
 def edge_parameters() -> set[int]:
     """1-based indices k of beta_i whose true value lies on the edge of the box of (7)."""
-    from dualarm.params import ArmParams, Uncertainty
 
     unc = Uncertainty()
     beta = np.asarray(ArmParams().beta, dtype=float)
@@ -305,8 +303,8 @@ def edge_parameters() -> set[int]:
     return {k + 1 for k in range(6) if abs(gap[k]) <= 1e-9 * max(1.0, delta[k])}
 
 
-def check_ch2_edge_parameters(answer) -> CheckResult:
-    """Exercise 2.3: the set of indices k (1 ... 6) for which the true beta_ik lies exactly on the
+def check_edge_parameters(answer) -> CheckResult:
+    """The set of indices k (1 ... 6) for which the true beta_ik lies exactly on the
     edge of the uncertainty box |beta_ik - beta_hat_ik| <= delta_beta_ik of (7)."""
     if answer is None:
         return _no_answer("a set of indices such as {1, 2}")
@@ -339,14 +337,13 @@ def check_ch2_edge_parameters(answer) -> CheckResult:
 
 
 # --------------------------------------------------------------------------------------------
-# Chapter 3: the closed chain
+# The closed chain: grasp forces and degrees of freedom
 # --------------------------------------------------------------------------------------------
 
 
 def static_grasp_forces(f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -> tuple[np.ndarray, np.ndarray]:
     """F_1 and F_2 of (11) for the object at rest at the top of the circle (x = 0, phi = pi/2),
     with no disturbance: F_1 = alpha (G_0 + J_c^T f_n) + f_int, F_2 = (1 - alpha)(...) - f_int."""
-    from dualarm.params import Geometry, ObjectParams
 
     geo, obj = Geometry(), ObjectParams()
     W = np.array([0.0, obj.m0 * geo.g, 0.0]) + np.array([0.0, 1.0, 0.0]) * f_n
@@ -354,8 +351,8 @@ def static_grasp_forces(f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -> tuple[np.n
     return geo.alpha * W + f_int, (1.0 - geo.alpha) * W - f_int
 
 
-def check_ch3_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -> CheckResult:
-    """Exercise 3.1: the wrenches F_1 (and optionally F_2) [f_x (N), f_y (N), m_z (N m)] the robots
+def check_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -> CheckResult:
+    """The wrenches F_1 (and optionally F_2) [f_x (N), f_y (N), m_z (N m)] the robots
     apply to the object at rest at the top of the circle, for the given f_int and f_n.
     Tolerance 1e-3 relative (1e-3 absolute)."""
     F1_ok, F2_ok = static_grasp_forces(f_int, f_n)
@@ -363,7 +360,7 @@ def check_ch3_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.
     a = _as_vector(F1, 3, "a list [f_x, f_y, m_z] for F_1 (N, N, N m)")
     if isinstance(a, CheckResult):
         return a
-    alpha = _geometry().alpha
+    alpha = Geometry().alpha
     if f_n != 0 and np.allclose(a, F1_ok - 2.0 * alpha * np.array([0.0, f_n, 0.0]), atol=1e-3):
         return CheckResult(
             False,
@@ -402,8 +399,10 @@ def check_ch3_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.
     )
 
 
-def check_ch3_dof(answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1) -> CheckResult:
-    """Exercise 3.2: degrees of freedom k = n1 + n2 - (n0 + m) of a closed chain (default: two
+def check_closed_chain_dof(
+    answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1
+) -> CheckResult:
+    """Degrees of freedom k = n1 + n2 - (n0 + m) of a closed chain (default: two
     four-joint planar arms holding the object on the circle)."""
     if answer is None:
         return _no_answer("an integer")
@@ -435,17 +434,16 @@ def check_ch3_dof(answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1) -> 
 
 
 # --------------------------------------------------------------------------------------------
-# Chapter 4: coordinates that split force from motion
+# The coordinates r: J_q and Property 4
 # --------------------------------------------------------------------------------------------
 
 
-def check_ch4_condition_top(answer) -> CheckResult:
-    """Exercise 4.1: cond(J_q) of (17) for the object at rest at the top of the circle (x = 0,
+def check_jq_condition_at_top(answer) -> CheckResult:
+    """Cond(J_q) of (17) for the object at rest at the top of the circle (x = 0,
     theta = 0), both arms elbow up. Tolerance 1 % relative."""
     c = _as_float(answer, "a number: the condition number sigma_max / sigma_min")
     if isinstance(c, CheckResult):
         return c
-    from dualarm.analysis import condition_along_circle
 
     expected = float(condition_along_circle([0.0]).jq[0])
     if c < 1.0:
@@ -469,13 +467,13 @@ def check_ch4_condition_top(answer) -> CheckResult:
     )
 
 
-def check_ch4_singular_x(answer) -> CheckResult:
-    """Exercise 4.1: a position x (m) of the object on the upper half of the circle where J_q of
+def check_jq_singular_x(answer) -> CheckResult:
+    """A position x (m) of the object on the upper half of the circle where J_q of
     (17) becomes singular for the choice r_p = [x, theta]. Tolerance 1e-2 absolute."""
     x = _as_float(answer, "a number: x in m")
     if isinstance(x, CheckResult):
         return x
-    d3 = _geometry().d3
+    d3 = Geometry().d3
     if isclose(abs(x), d3, abs_tol=1e-2):
         return CheckResult(
             True,
@@ -492,16 +490,13 @@ def check_ch4_singular_x(answer) -> CheckResult:
     )
 
 
-def check_ch4_property4_ratio(answer, expected: float | None = None) -> CheckResult:
-    """Exercise 4.2: the ratio lambda_max(M(q)) / k_q'' between the largest eigenvalue of the
+def check_property4_ratio(answer, expected: float | None = None) -> CheckResult:
+    """The ratio lambda_max(M(q)) / k_q'' between the largest eigenvalue of the
     closed-chain inertia (13) along the path and Property 4's printed bound. Tolerance 2 %."""
     r = _as_float(answer, "a number: the ratio")
     if isinstance(r, CheckResult):
         return r
     if expected is None:
-        from dualarm.bounds import inertia_bounds
-        from dualarm.scenario import paper_scenario
-
         b = inertia_bounds(paper_scenario())
         expected = b.kq_hi / b.kq_hi_paper
     if isclose(r, 1.0 / expected, rel_tol=2e-2):
@@ -523,26 +518,23 @@ def check_ch4_property4_ratio(answer, expected: float | None = None) -> CheckRes
 
 
 # --------------------------------------------------------------------------------------------
-# Part II: chapters 6, 6, 8 and 9
+# The controller and its runs: force loop, reaching time, precision, robustness, errata
 # --------------------------------------------------------------------------------------------
 
 
 def _paper_start_config():
-    from dualarm.bounds import path_configurations
-    from dualarm.scenario import paper_scenario
 
     sc = paper_scenario()
     return sc, path_configurations(sc, n=3)[0]
 
 
-def check_ch5_kf_limit(answer) -> CheckResult:
-    """Exercise 5.2: the largest k such that K_f = k I keeps the sampled force loop convergent at
+def check_kf_limit(answer) -> CheckResult:
+    """The largest k such that K_f = k I keeps the sampled force loop convergent at
     the start pose, k < min_j 2 Re(lambda_j) / |lambda_j|^2 over the eigenvalues of S-hat.
     Tolerance 1 % relative."""
     k = _as_float(answer, "a number: the limit of k (1/kg)")
     if isinstance(k, CheckResult):
         return k
-    from dualarm.forceloop import force_loop
 
     sc, q = _paper_start_config()
     expected = force_loop(sc, q).kf_limit
@@ -564,16 +556,12 @@ def check_ch5_kf_limit(answer) -> CheckResult:
     )
 
 
-def check_ch6_t_max_doubled_R(answer) -> CheckResult:
-    """Exercise 6.2: t_max (26) for the 5 cm initial error when lambda_min(R) is doubled (eps and
+def check_t_max_doubled_R(answer) -> CheckResult:
+    """T_max (26) for the 5 cm initial error when lambda_min(R) is doubled (eps and
     the path bounds unchanged). Tolerance 1 % relative."""
     t = _as_float(answer, "a number: t_max in s")
     if isinstance(t, CheckResult):
         return t
-    from dataclasses import replace
-
-    from dualarm.bounds import reaching_time_bound
-    from dualarm.scenario import paper_scenario
 
     sc = replace(paper_scenario(), initial_error=(0.05, 0.0))
     base = reaching_time_bound(sc)
@@ -596,8 +584,8 @@ def check_ch6_t_max_doubled_R(answer) -> CheckResult:
     )
 
 
-def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
-    """Exercise 8.1: the guaranteed precision Delta_x / K_p,x in mm for the paper's gains, and the
+def check_guaranteed_precision(precision_mm, kp_for_1mm) -> CheckResult:
+    """The guaranteed precision Delta_x / K_p,x in mm for the paper's gains, and the
     K_p,x (1/s) that gives 1 mm with the same layer. Tolerance 1 % relative."""
     p = _as_float(precision_mm, "a number: the precision in mm")
     if isinstance(p, CheckResult):
@@ -605,7 +593,6 @@ def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
     k = _as_float(kp_for_1mm, "a number: K_p,x in 1/s")
     if isinstance(k, CheckResult):
         return k
-    from dualarm.scenario import Gains
 
     g = Gains()
     expected_p = g.Delta_vector[4] / g.Kp_vector[0] * 1e3
@@ -624,16 +611,13 @@ def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
     return CheckResult(True, f"{expected_p:.2f} mm, and K_p,x = {expected_k:.0f} 1/s for 1 mm.")
 
 
-def check_ch8_settling(answer, t1: float = 0.05) -> CheckResult:
-    """Exercise 8.2: the time (s) after which the initial error's term e^{-K_p,x (t - t1)} of the
+def check_settling_time(answer, t1: float = 0.05) -> CheckResult:
+    """The time (s) after which the initial error's term e^{-K_p,x (t - t1)} of the
     precision bound has decayed below 1 %, when the layer is reached at ``t1`` (s), for the
     paper's K_p,x: t = t1 + ln(100) / K_p,x. Tolerance 1 % relative."""
     t = _as_float(answer, "a number: the time in s")
     if isinstance(t, CheckResult):
         return t
-    from math import log
-
-    from dualarm.scenario import Gains
 
     kp = float(Gains().Kp_vector[0])
     expected = t1 + log(100.0) / kp
@@ -648,8 +632,8 @@ def check_ch8_settling(answer, t1: float = 0.05) -> CheckResult:
     )
 
 
-def check_ch9_margin(answer, mc) -> CheckResult:
-    """Exercise 9.1: the margin 1 - max ratio of a Monte Carlo (the fraction of the guaranteed
+def check_monte_carlo_margin(answer, mc) -> CheckResult:
+    """The margin 1 - max ratio of a Monte Carlo (the fraction of the guaranteed
     precision that the worst plant leaves unused). Tolerance 1e-3 absolute."""
     m = _as_float(answer, "a number between 0 and 1")
     if isinstance(m, CheckResult):
@@ -668,8 +652,8 @@ def check_ch9_margin(answer, mc) -> CheckResult:
     return CheckResult(False, f"{m:.4g} is not it: use mc.worst_ratio.")
 
 
-def check_ch7_fn_error(answer, result) -> CheckResult:
-    """Exercise 7.1: max |f_n - f_nd| (N) after the start-up transient (t >= 1 s) of a run.
+def check_contact_force_error(answer, result) -> CheckResult:
+    """Max |f_n - f_nd| (N) after the start-up transient (t >= 1 s) of a run.
     Tolerance 1e-3 relative."""
     e = _as_float(answer, "a number: the largest contact-force error in N")
     if isinstance(e, CheckResult):
@@ -687,8 +671,8 @@ def check_ch7_fn_error(answer, result) -> CheckResult:
     return CheckResult(False, f"{e:.4g} N is not it: use result.e_f[:, 3] on result.t >= 1.")
 
 
-def check_ch10_envelope(printed, corrected) -> CheckResult:
-    """Exercise 10.1: the envelope (28) at t = 0 for the 5 cm initial error, as printed
+def check_reaching_envelope(printed, corrected) -> CheckResult:
+    """The envelope (28) at t = 0 for the 5 cm initial error, as printed
     (sqrt(2/k_r'')) and corrected (sqrt(2/k_r')). Tolerance 1e-3 relative."""
     a = _as_float(printed, "a number: (28) as printed at t = 0")
     if isinstance(a, CheckResult):
@@ -696,10 +680,6 @@ def check_ch10_envelope(printed, corrected) -> CheckResult:
     b = _as_float(corrected, "a number: (28) corrected at t = 0")
     if isinstance(b, CheckResult):
         return b
-    from dataclasses import replace
-
-    from dualarm.bounds import reaching_envelope, reaching_time_bound
-    from dualarm.scenario import paper_scenario
 
     rb = reaching_time_bound(replace(paper_scenario(), initial_error=(0.05, 0.0)))
     ep, ec = float(reaching_envelope(0.0, rb, printed=True)), float(reaching_envelope(0.0, rb))
