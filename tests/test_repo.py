@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import ast
 import re
 import subprocess
+import sys
 import tomllib
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
@@ -22,6 +26,7 @@ def test_quick_start_is_exactly_two_commands():
     build, test, lab = cmds
     assert "\n" not in build and "\n" not in test
     assert "jupyter-book build ." in build and "pytest" in test
+    assert 'pip install -e ".[book]"' in build and 'pip install -e ".[test]"' in test
     assert lab == "JUPYTER_CONFIG_PATH=.jupyter jupyter lab"
     assert "_build/html" in README
 
@@ -33,26 +38,105 @@ def test_ci_runs_the_readme_test_command_verbatim():
     assert (ROOT / ".ci" / "run").stat().st_mode & 0o111, ".ci/run must be executable"
 
 
-def test_pyproject_declares_what_the_book_and_tests_need():
-    meta = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    deps = " ".join(meta["dependencies"])
-    for name in (
-        "numpy",
-        "scipy",
-        "sympy",
-        "matplotlib",
-        "ipywidgets",
-        "viser",
-        "jupyterlab",
-        "jupytext",
-        "jupyter-book>=1.0.4,<2",
-        "sphinxcontrib-bibtex",
-    ):
-        assert name in deps, name
-    test = " ".join(meta["optional-dependencies"]["test"])
-    for name in ("pytest", "hypothesis", "nbclient", "playwright", "ruff"):
+PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+PACKAGE = ROOT / "src" / "dualarm"
+
+#: import name -> distribution name, where they differ
+DISTRIBUTION = {"IPython": "ipython", "sklearn": "scikit-learn", "yaml": "pyyaml"}
+
+#: the extras each layer of the package may draw on (imports run teaching -> views/checks -> core)
+LAYER_EXTRAS = {"views": {"views"}, "checks": {"checks"}, "teaching": {"views", "checks"}}
+
+
+def _name(requirement: str) -> str:
+    """The distribution name of a requirement string ("numpy>=1.26" -> "numpy"), normalised."""
+    return re.split(r"[\s\[<>=!~;]", requirement.strip(), maxsplit=1)[0].lower().replace("_", "-")
+
+
+def _extra(name: str) -> set[str]:
+    """Distribution names of an extra, with "dualarm[a,b]" expanded into those extras."""
+    names = set()
+    for req in PYPROJECT["optional-dependencies"][name]:
+        inner = re.fullmatch(r"dualarm\[(.*)\]", req.strip())
+        if inner:
+            for sub in inner.group(1).split(","):
+                names |= _extra(sub.strip())
+        else:
+            names.add(_name(req))
+    return names
+
+
+def _third_party_imports(path: Path) -> set[str]:
+    """Top-level names of the absolute imports of a module that are neither stdlib nor dualarm."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            found |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            found.add(node.module.split(".")[0])
+    return {m for m in found if m not in sys.stdlib_module_names and m != "dualarm"}
+
+
+def _distributions(paths) -> dict[str, set[str]]:
+    """distribution name -> the files that import it."""
+    out: dict[str, set[str]] = {}
+    for path in paths:
+        for mod in _third_party_imports(path):
+            dist = DISTRIBUTION.get(mod, mod).lower().replace("_", "-")
+            out.setdefault(dist, set()).add(str(path.relative_to(ROOT)))
+    return out
+
+
+def test_core_dependencies_are_numpy_scipy_numba():
+    assert {_name(r) for r in PYPROJECT["dependencies"]} == {"numpy", "scipy", "numba"}
+    assert PYPROJECT["requires-python"] == ">=3.11"
+
+
+def test_extras_hold_the_views_the_book_and_the_tests():
+    extras = PYPROJECT["optional-dependencies"]
+    assert {"views", "checks", "book", "test"} <= set(extras)
+    assert {"matplotlib", "ipywidgets", "viser"} <= _extra("views")
+    assert "sympy" in _extra("checks")
+    book = _extra("book")
+    assert _extra("views") | _extra("checks") <= book
+    for name in ("jupyter-book", "jupytext", "jupyterlab", "ipykernel", "sphinxcontrib-bibtex"):
+        assert name in book, name
+    assert "jupyter-book>=1.0.4,<2" in extras["book"]
+    test = _extra("test")
+    assert book <= test
+    for name in ("pytest", "pytest-timeout", "hypothesis", "nbclient", "playwright", "ruff"):
         assert name in test, name
-    assert meta["requires-python"] == ">=3.11"
+
+
+def test_core_imports_only_core_dependencies():
+    """Static: every third-party import of a core module (src/dualarm/*.py) is a core dependency,
+    so `pip install -e .` is enough for the model, the controller and the simulation."""
+    core = {_name(r) for r in PYPROJECT["dependencies"]}
+    used = _distributions(sorted(PACKAGE.glob("*.py")))
+    assert "numpy" in used and "numba" in used  # the check sees the imports at all
+    missing = {d: sorted(f) for d, f in used.items() if d not in core}
+    assert not missing, f"core modules import what the core does not declare: {missing}"
+
+
+@pytest.mark.parametrize("layer", sorted(LAYER_EXTRAS))
+def test_layer_imports_are_in_its_extras(layer):
+    """Static: every third-party import of dualarm.<layer> is a core dependency or in the extras
+    that layer draws on, so `pip install -e ".[views]"` (say) is enough for dualarm.views."""
+    allowed = {_name(r) for r in PYPROJECT["dependencies"]}
+    for extra in LAYER_EXTRAS[layer]:
+        allowed |= _extra(extra)
+    used = _distributions(sorted((PACKAGE / layer).rglob("*.py")))
+    assert used, layer
+    missing = {d: sorted(f) for d, f in used.items() if d not in allowed}
+    assert not missing, f"dualarm.{layer} imports what its extras do not declare: {missing}"
+
+
+def test_the_import_scan_sees_function_level_imports(tmp_path):
+    mod = tmp_path / "m.py"
+    mod.write_text(
+        "import os\nfrom . import x\ndef f():\n    import viser.core\n    import numpy\n"
+    )
+    assert _third_party_imports(mod) == {"viser", "numpy"}
 
 
 def test_gitignore_covers_build_output_and_caches():
