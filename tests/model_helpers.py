@@ -136,15 +136,15 @@ def tangent_angle(x, d3=0.7):
 
 @st.composite
 def manifold_states(draw, x_range=(-0.6, 0.6), dtheta=0.3, rate=1.0, elbows=False):
-    """(q, qd, rp, rpd) built by manifold_state for x in x_range and theta near the tangent
+    """(q, qd, rp, rp_dot) built by manifold_state for x in x_range and theta near the tangent
     angle, with the paper's lengths and geometry; optionally any of the four elbow choices."""
     x = draw(st.floats(*x_range))
     th = tangent_angle(x) + draw(st.floats(-dtheta, dtheta))
     rp = np.array([x, th])
-    rpd = np.array([draw(st.floats(-rate, rate)), draw(st.floats(-rate, rate))])
+    rp_dot = np.array([draw(st.floats(-rate, rate)), draw(st.floats(-rate, rate))])
     elbow = draw(st.sampled_from(ELBOWS)) if elbows else "up"
-    q, qd = manifold_state(rp, rpd, LENGTHS, GEOM, elbow=elbow)
-    return q, qd, rp, rpd
+    q, qd = manifold_state(rp, rp_dot, LENGTHS, GEOM, elbow=elbow)
+    return q, qd, rp, rp_dot
 
 
 # ---------------------------------------------------------------- independent one-arm model

@@ -23,7 +23,7 @@ def _one_sample_map(sc, z, f_meas, t=0.0):
     """f(t_k+) produced by the torque that the controller computes from the measured f_meas."""
     a = scenario_arrays(sc)
     q, qd = manifold_state(z[:2], z[2:4], a["lengths"], a["geom"])
-    rpd, rpd_dot, rpd_ddot = desired_motion(t, a["traj"], a["geom"][2])
+    rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, a["traj"], a["geom"][2])
     tau, _ = control_torque(
         q,
         qd,
@@ -31,9 +31,9 @@ def _one_sample_map(sc, z, f_meas, t=0.0):
         z[2:4],
         f_meas,
         z[4:8],
-        rpd,
-        rpd_dot,
-        rpd_ddot,
+        rp_d,
+        rp_d_dot,
+        rp_d_ddot,
         desired_force(t, a["traj"]),
         a["lengths"],
         a["geom"],

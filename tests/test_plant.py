@@ -114,11 +114,11 @@ def test_multipliers_are_the_physical_forces(state, tau, f1, f2, f0):
 @settings(max_examples=100, deadline=None)
 @given(manifold_states(elbows=True), vec(2, -0.6, 0.6))
 def test_manifold_state_round_trip(state, _):
-    q, qd, rp, rpd = state
+    q, qd, rp, rp_dot = state
     assert np.abs(cc.constraints(q, LENGTHS, GEOM)).max() < 1e-13
     assert np.abs(cc.constraint_jacobian(q, LENGTHS, GEOM) @ qd).max() < 1e-13
     np.testing.assert_allclose(rd.generalized_coordinates(q, LENGTHS, GEOM), rp, atol=1e-14)
-    np.testing.assert_allclose(rd.motion_jacobian(q, LENGTHS, GEOM) @ qd, rpd, atol=1e-13)
+    np.testing.assert_allclose(rd.motion_jacobian(q, LENGTHS, GEOM) @ qd, rp_dot, atol=1e-13)
 
 
 @settings(max_examples=60, deadline=None)
@@ -126,8 +126,8 @@ def test_manifold_state_round_trip(state, _):
 def test_power_balance(state, tau):
     """dE/dt = qd . (tau - f~): the constraint forces do no work (D qd = 0), and the reduced
     state derivative carries the energy exactly. dE/dt by central differences along zdot."""
-    _, _, rp, rpd = state
-    z = np.concatenate([rp, rpd])
+    _, _, rp, rp_dot = state
+    z = np.concatenate([rp, rp_dot])
     f0 = np.array([3.0, -2.0, 0.1])
     zdot, q, qd, _, _, status = reduced_state_derivative(
         z, tau, np.zeros(3), np.zeros(3), f0, BETA, LENGTHS, GEOM, UP
@@ -192,7 +192,7 @@ def test_reduced_state_derivative_reports_bad_states():
 
 
 # ------------------------------------------------------------------------------ bad input
-GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rpd=[0.0, 0.0], lengths=LENGTHS, geom=GEOM)
+GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rp_dot=[0.0, 0.0], lengths=LENGTHS, geom=GEOM)
 
 
 @pytest.mark.parametrize(
@@ -202,7 +202,7 @@ GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rpd=[0.0, 0.0], lengths=LENGTHS, geo
         (dict(rp=[np.nan, 0.0]), "rp"),
         (dict(rp=[0.7, 0.0]), "rp"),  # on the x axis: |x| >= d3
         (dict(rp=[-0.9, 0.0]), "rp"),
-        (dict(rpd=[0.0, np.inf]), "rpd"),
+        (dict(rp_dot=[0.0, np.inf]), "rp_dot"),
         (dict(lengths=np.ones(3)), "lengths"),
         (dict(lengths=-LENGTHS), "lengths"),
         (dict(geom=np.ones(4)), "geom"),
@@ -262,9 +262,9 @@ def test_plant_state_shares_the_kinematics_of_the_per_equation_functions(state, 
     """plant_state evaluates each arm's grasp kinematics once and builds J_q, J_q^-1, Jdot_q, the
     KKT system (12)-(14) and f~ from it: each output equals the per-equation function evaluated
     on its own at the same (q, qd)."""
-    q, qd, rp, rpd = state
+    q, qd, rp, rp_dot = state
     signs = np.sign([q[1], q[4]])
-    z = np.concatenate([rp, rpd])
+    z = np.concatenate([rp, rp_dot])
     out = plant_state(z, f1, f2, f0, beta, LENGTHS, GEOM, signs)
     q_, qd_, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, status = out
     assert status == 0

@@ -39,11 +39,11 @@ def teardown_module():
 @settings(max_examples=100, deadline=None)
 @given(manifold_states(elbows=True))
 def test_psi_on_the_manifold_is_x_theta(state):
-    q, qd, rp, rpd = state
+    q, qd, rp, rp_dot = state
     err = rel(rd.generalized_coordinates(q, LENGTHS, GEOM), rp)
     record("Psi(q) = r_p on manifold", err)
     assert err < 1e-14
-    np.testing.assert_allclose(rd.motion_jacobian(q, LENGTHS, GEOM) @ qd, rpd, atol=1e-13)
+    np.testing.assert_allclose(rd.motion_jacobian(q, LENGTHS, GEOM) @ qd, rp_dot, atol=1e-13)
 
 
 @settings(max_examples=100, deadline=None)

@@ -41,10 +41,10 @@ def cases(draw):
     lengths = np.array([PAPER_LINKS[3], PAPER_LINKS[3]]) * draw(vec(2, 0.95, 1.05))[:, None]
     x = draw(st.floats(-0.6, 0.6))
     theta = np.arctan2(np.sqrt(geom[2] ** 2 - x**2), x) - 0.5 * np.pi + draw(st.floats(-0.3, 0.3))
-    rpd = draw(vec(2, -1.5, 1.5))
+    rp_dot = draw(vec(2, -1.5, 1.5))
     elbow = draw(st.sampled_from([("up", "up"), ("up", "down"), ("down", "up"), ("down", "down")]))
     try:
-        q, qd = plant.manifold_state(np.array([x, theta]), rpd, lengths, geom, elbow=elbow)
+        q, qd = plant.manifold_state(np.array([x, theta]), rp_dot, lengths, geom, elbow=elbow)
     except ValueError:
         assume(False)
     beta0 = draw(vec(2, 1.0, 40.0))

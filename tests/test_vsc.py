@@ -47,7 +47,7 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
 
     rp = generalized_coordinates(q, LEN, GEOM)
     rp_dot = motion_jacobian(q, LEN, GEOM) @ qd
-    rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
+    rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, A["traj"], GEOM[2])
     fd = desired_force(t, A["traj"])
     return control_torque(
         q,
@@ -56,9 +56,9 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
         rp_dot,
         f_meas,
         int_ef,
-        rpd,
-        rpd_dot,
-        rpd_ddot,
+        rp_d,
+        rp_d_dot,
+        rp_d_ddot,
         fd,
         LEN,
         GEOM,
@@ -78,10 +78,10 @@ def _ctrl(mode, beta_hat=None):
 def test_switching_function_is_rdot_minus_rdot_eq():
     rng = np.random.default_rng(1)
     int_ef, ef = rng.normal(size=4), rng.normal(size=4)
-    ep, ep_dot, rpd_dot, rpd_ddot = (rng.normal(size=2) for _ in range(4))
+    ep, ep_dot, rp_d_dot, rp_d_ddot = (rng.normal(size=2) for _ in range(4))
     s = switching_function(int_ef, ep, ep_dot, A["Kf"], A["Kp"])
-    rd_eq, _ = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, A["Kf"], A["Kp"])
-    r_dot = np.concatenate([np.zeros(4), rpd_dot + ep_dot])  # r_f' = 0 on the manifold
+    rd_eq, _ = equivalent_velocities(int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, A["Kf"], A["Kp"])
+    r_dot = np.concatenate([np.zeros(4), rp_d_dot + ep_dot])  # r_f' = 0 on the manifold
     assert np.allclose(r_dot - rd_eq, s, atol=1e-15)
 
 
@@ -105,14 +105,14 @@ def test_torque_equals_joint_space_form_33(mode):
         # (33) from scratch: joint-space regressor with q_eq from (21)
         Jq = transformation_jacobian(q, LEN, GEOM)
         Jqd = transformation_jacobian_dot(q, qd, LEN, GEOM)
-        rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
+        rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, A["traj"], GEOM[2])
         from dualarm.reduced import generalized_coordinates
 
-        ep = generalized_coordinates(q, LEN, GEOM) - rpd
-        ep_dot = motion_jacobian(q, LEN, GEOM) @ qd - rpd_dot
+        ep = generalized_coordinates(q, LEN, GEOM) - rp_d
+        ep_dot = motion_jacobian(q, LEN, GEOM) @ qd - rp_d_dot
         ef = f_meas - desired_force(t, A["traj"])
-        rd_eq = np.concatenate([-A["Kf"] * int_ef, rpd_dot - A["Kp"] * ep])
-        rdd_eq = np.concatenate([-A["Kf"] * ef, rpd_ddot - A["Kp"] * ep_dot])
+        rd_eq = np.concatenate([-A["Kf"] * int_ef, rp_d_dot - A["Kp"] * ep])
+        rdd_eq = np.concatenate([-A["Kf"] * ef, rp_d_ddot - A["Kp"] * ep_dot])
         qd_eq = np.linalg.solve(Jq, rd_eq)
         qdd_eq = np.linalg.solve(Jq, rdd_eq - Jqd @ qd_eq)
         Y = chain_regressor(q, qd, qdd_eq, qd_eq, LEN, GEOM)
@@ -158,16 +158,16 @@ def _s_and_reduced_terms(q, qd, t, int_ef, f, beta):
     """s (22), Y_r(r_eq'', r_eq') beta (20) with e_f = f - f_d, and the pieces of (30)."""
     from dualarm.reduced import generalized_coordinates, reduced_regressor
 
-    rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
-    ep = generalized_coordinates(q, LEN, GEOM) - rpd
-    ep_dot = motion_jacobian(q, LEN, GEOM) @ qd - rpd_dot
+    rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, A["traj"], GEOM[2])
+    ep = generalized_coordinates(q, LEN, GEOM) - rp_d
+    ep_dot = motion_jacobian(q, LEN, GEOM) @ qd - rp_d_dot
     ef = f - desired_force(t, A["traj"])
     s = switching_function(int_ef, ep, ep_dot, A["Kf"], A["Kp"])
     rd_eq, rdd_eq = equivalent_velocities(
-        int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, A["Kf"], A["Kp"]
+        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, A["Kf"], A["Kp"]
     )
     Yr = reduced_regressor(q, qd, rdd_eq, rd_eq, LEN, GEOM)[0]
-    return s, Yr, ep_dot, rpd_ddot
+    return s, Yr, ep_dot, rp_d_ddot
 
 
 @settings(max_examples=40, deadline=None)
@@ -181,10 +181,10 @@ def test_lyapunov_derivative_identity_30(seed):
     rng, beta, q, qd, t, int_ef, fdist = _random_case(seed)
     tau = rng.normal(0, 100, 6)
     qdd, f = constrained_accelerations(q, qd, tau, fdist, beta, LEN, GEOM)
-    s, Yr, ep_dot, rpd_ddot = _s_and_reduced_terms(q, qd, t, int_ef, f, beta)
+    s, Yr, ep_dot, rp_d_ddot = _s_and_reduced_terms(q, qd, t, int_ef, f, beta)
     rp_ddot = motion_jacobian(q, LEN, GEOM) @ qdd + motion_jacobian_dot(q, qd, LEN, GEOM) @ qd
     s_dot = np.concatenate(
-        [A["Kf"] * (f - desired_force(t, A["traj"])), rp_ddot - rpd_ddot + A["Kp"] * ep_dot]
+        [A["Kf"] * (f - desired_force(t, A["traj"])), rp_ddot - rp_d_ddot + A["Kp"] * ep_dot]
     )
     H, Cr, _ = reduced_dynamics(q, qd, beta, LEN, GEOM)
     V_dot = s @ H @ s_dot + s @ Cr @ s  # (1/2) s^T Hdot s = s^T C_r s (Property 8)
@@ -235,11 +235,11 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
         f_meas, int_ef, t = rng.normal(size=4) * 5, rng.normal(size=4), rng.uniform(0, 8)
         tau, s = _control(q, qd, f_meas, int_ef, t, mode)
         rp = generalized_coordinates(q, LEN, GEOM)
-        rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
+        rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, A["traj"], GEOM[2])
         kin = (Jq, Jq_inv, Jqd, Ag, Adg)
         tau2, s2 = control_torque(
-            q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas, int_ef, rpd, rpd_dot,
-            rpd_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode), kin,
+            q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas, int_ef, rp_d, rp_d_dot,
+            rp_d_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode), kin,
         )  # fmt: skip
         np.testing.assert_allclose(tau2, tau, rtol=1e-12, atol=1e-9)
         np.testing.assert_allclose(s2, s, rtol=1e-12, atol=1e-12)

@@ -180,7 +180,7 @@ class PathStates:
     ----------
     t : ndarray (N,)
         Times [s].
-    rp, rpd : ndarray (N, 2)
+    rp, rp_dot : ndarray (N, 2)
         r_pd = [x_d, theta_d] [m, rad] and its rate [m/s, rad/s].
     q, qd : ndarray (N, 6)
         The joint angles and rates of both robots (elbow up; CONTRIBUTING.md, Conventions).
@@ -188,7 +188,7 @@ class PathStates:
 
     t: np.ndarray
     rp: np.ndarray
-    rpd: np.ndarray
+    rp_dot: np.ndarray
     q: np.ndarray
     qd: np.ndarray
 
@@ -224,14 +224,14 @@ def path_states(scenario=None, t=None) -> PathStates:
     sysm = sc.system
     d3 = sysm.geometry.d3
     rp = np.empty((t.size, 2))
-    rpd = np.empty((t.size, 2))
+    rp_dot = np.empty((t.size, 2))
     q = np.empty((t.size, 6))
     qd = np.empty((t.size, 6))
     for k, tk in enumerate(t):
         r, rd, _ = desired_motion(float(tk), traj, d3)
-        rp[k], rpd[k] = r, rd
+        rp[k], rp_dot[k] = r, rd
         q[k], qd[k] = manifold_state(r, rd, sysm.lengths, sysm.geom)
-    return PathStates(t=t, rp=rp, rpd=rpd, q=q, qd=qd)
+    return PathStates(t=t, rp=rp, rp_dot=rp_dot, q=q, qd=qd)
 
 
 # --------------------------------------------------------------------------------------------

@@ -188,10 +188,10 @@ def initial_switching_function(scenario: Scenario) -> tuple[np.ndarray, np.ndarr
     """s(0) of (22) and q(0) for the scenario's initial condition (object at rest, int e_f = 0)."""
     z0 = initial_plant_state(scenario)
     geom = scenario.system.geom
-    rpd, rpd_dot, _ = desired_motion(0.0, scenario.trajectory.vector, float(geom[2]))
+    rp_d, rp_d_dot, _ = desired_motion(0.0, scenario.trajectory.vector, float(geom[2]))
     q0, _ = manifold_state(z0[:2], z0[2:4], scenario.system.lengths, geom, scenario.elbow)
     s0 = np.zeros(6)
-    s0[4:] = (z0[2:4] - rpd_dot) + scenario.gains.Kp_vector * (z0[:2] - rpd)
+    s0[4:] = (z0[2:4] - rp_d_dot) + scenario.gains.Kp_vector * (z0[:2] - rp_d)
     return s0, q0
 
 

@@ -211,16 +211,16 @@ def manifold_configuration(rp, lengths, geom, elbow_signs):
 
 
 @kernel
-def manifold_rates(Jq_inv, rpd):
+def manifold_rates(Jq_inv, rp_dot):
     """qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17): the joint rates on the manifold."""
     rd = np.zeros(6)
-    rd[4] = rpd[0]
-    rd[5] = rpd[1]
+    rd[4] = rp_dot[0]
+    rd[5] = rp_dot[1]
     return dot(Jq_inv, rd)
 
 
 @kernel
-def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
+def manifold_state_kernel(rp, rp_dot, lengths, geom, elbow_signs):
     """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
 
     q by :func:`manifold_configuration` (inverse kinematics);
@@ -235,10 +235,10 @@ def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
     q, status = manifold_configuration(rp, lengths, geom, elbow_signs)
     if status != 0:
         return q, np.zeros(6), status
-    return q, manifold_rates(transformation_jacobian_inverse(q, lengths, geom), rpd), 0
+    return q, manifold_rates(transformation_jacobian_inverse(q, lengths, geom), rp_dot), 0
 
 
-def manifold_state(rp, rpd, lengths, geom, elbow="up"):
+def manifold_state(rp, rp_dot, lengths, geom, elbow="up"):
     """The full joint state on the constraint manifold from the object's (x, theta) and rates.
 
     Validated public entry point for :func:`manifold_state_kernel`.
@@ -247,7 +247,7 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
     ----------
     rp : array_like (2,)
         [x, theta] of the object [m, rad], |x| < d3 (object on the upper half circle).
-    rpd : array_like (2,)
+    rp_dot : array_like (2,)
         [xdot, thetadot] [m/s, rad/s].
     lengths : array_like (2, 3)
     geom : array_like (5,)
@@ -265,11 +265,11 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
         Bad shapes or values, |x| >= d3, or a hand pose out of reach (the message names rp).
     """
     rp = _validate.array(rp, "rp", (2,))
-    rpd = _validate.array(rpd, "rpd", (2,))
+    rp_dot = _validate.array(rp_dot, "rp_dot", (2,))
     lengths = _validate.lengths_array(lengths)
     geom = _validate.geometry_vector(geom)
     signs = _validate.elbow_signs(elbow, "elbow", 2)
-    q, qd, status = manifold_state_kernel(rp, rpd, lengths, geom, signs)
+    q, qd, status = manifold_state_kernel(rp, rp_dot, lengths, geom, signs)
     if status != 0:
         raise ValueError(f"rp = {rp.tolist()}: {STATUS_MESSAGES[status]} (d3 = {geom[2]})")
     return q, qd
