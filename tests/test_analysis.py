@@ -76,12 +76,12 @@ def test_skew_defect_detects_a_wrong_C():
 
 
 def test_path_states_on_manifold_and_on_the_desired_path(states):
-    sysm = System()
+    system = System()
     for k in range(states.t.size):
         q = states.q[k]
-        assert np.linalg.norm(constraints(q, sysm.lengths, sysm.geom)) < 1e-12
+        assert np.linalg.norm(constraints(q, system.lengths, system.geom)) < 1e-12
         np.testing.assert_allclose(
-            generalized_coordinates(q, sysm.lengths, sysm.geom), states.rp[k], atol=1e-12
+            generalized_coordinates(q, system.lengths, system.geom), states.rp[k], atol=1e-12
         )
     # (38) at t = 0: x_d = -0.5, theta_d = -asin(-0.5 / 0.7)
     np.testing.assert_allclose(states.rp[0], [-0.5, np.arcsin(0.5 / 0.7)], atol=1e-14)
@@ -90,11 +90,11 @@ def test_path_states_on_manifold_and_on_the_desired_path(states):
 
 
 def test_path_spectra_against_direct_eigenvalues(states, spectra):
-    sysm = System()
+    system = System()
     k = 7
     q, qd = states.q[k], states.qd[k]
-    M = chain_dynamics(q, qd, sysm.beta, sysm.lengths, sysm.geom)[0]
-    H = reduced_dynamics(q, qd, sysm.beta, sysm.lengths, sysm.geom)[0]
+    M = chain_dynamics(q, qd, system.beta, system.lengths, system.geom)[0]
+    H = reduced_dynamics(q, qd, system.beta, system.lengths, system.geom)[0]
     lamM, lamH = np.linalg.eigvalsh(M), np.linalg.eigvalsh(H)
     np.testing.assert_allclose(spectra.chain[k], [lamM[0], lamM[-1]], rtol=1e-12)
     np.testing.assert_allclose(spectra.H[k], [lamH[0], lamH[-1]], rtol=1e-10)
@@ -130,12 +130,12 @@ def test_condition_along_circle_grows_at_the_ends():
 def test_jq_factors_reproduce_jq_and_carry_the_coordinate_singularity(states):
     from dualarm.reduced import transformation_jacobian
 
-    sysm = System()
+    system = System()
     for q in states.q[::10]:
-        A1, A2, S = an.jq_factors(q, sysm.lengths, sysm.geom)
+        A1, A2, S = an.jq_factors(q, system.lengths, system.geom)
         blk = np.block([[A1, np.zeros((3, 3))], [np.zeros((3, 3)), A2]])
         np.testing.assert_allclose(
-            S @ blk, transformation_jacobian(q, sysm.lengths, sysm.geom), atol=1e-12
+            S @ blk, transformation_jacobian(q, system.lengths, system.geom), atol=1e-12
         )
     # at the top the coordinate part is perfectly balanced for alpha = 1/2, at the ends it blows up
     ends = an.condition_along_circle([0.0, 0.6999])

@@ -34,11 +34,11 @@ def test_property4_upper_bound_as_printed_is_not_an_upper_bound():
 def test_bounds_hold_on_visited_states(reaching_run):
     """k_r' <= eig(H) <= k_r'' at the simulated states, for the valid routes."""
     b = inertia_bounds(SC)
-    sys = SC.system
+    system = SC.system
     lam = np.array(
         [
             np.linalg.eigvalsh(
-                reduced_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+                reduced_dynamics(q, np.zeros(6), system.beta, system.lengths, system.geom)[0]
             )[[0, -1]]
             for q in reaching_run.q[::25]
         ]
@@ -50,9 +50,9 @@ def test_bounds_hold_on_visited_states(reaching_run):
     assert lam[:, 0].min() >= 0.98 * lo and lam[:, 1].max() <= 1.02 * hi
     lam_M = np.array(
         [
-            np.linalg.eigvalsh(chain_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0])[
-                [0, -1]
-            ]
+            np.linalg.eigvalsh(
+                chain_dynamics(q, np.zeros(6), system.beta, system.lengths, system.geom)[0]
+            )[[0, -1]]
             for q in path_configurations(SC)
         ]
     )

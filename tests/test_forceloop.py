@@ -71,16 +71,16 @@ def test_gamma_matches_the_one_sample_map(x):
 
 def test_exact_model_gives_joint_space_schur_complement():
     """With beta_hat = beta, S_hat = (D M^-1 D^T)^-1 computed in joint space."""
-    sys = SC.system
+    system = SC.system
     exact = replace(
         SC,
         uncertainty=Uncertainty(
-            beta_hat_arm=tuple(sys.arm1.beta), beta_hat_object=tuple(sys.obj.beta)
+            beta_hat_arm=tuple(system.arm1.beta), beta_hat_object=tuple(system.obj.beta)
         ),
     )
     for q in path_configurations(SC, n=7):
-        M = chain_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
-        D = constraint_jacobian(q, sys.lengths, sys.geom)
+        M = chain_dynamics(q, np.zeros(6), system.beta, system.lengths, system.geom)[0]
+        D = constraint_jacobian(q, system.lengths, system.geom)
         S = np.linalg.inv(D @ np.linalg.solve(M, D.T))
         assert np.allclose(force_loop(exact, q).S_hat, S, rtol=1e-9, atol=1e-9)
 

@@ -108,17 +108,17 @@ def test_scene_has_the_expected_nodes(server, result):
 
 def test_show_follows_the_kinematics(server, result):
     scene = Scene3D(server, result.scenario.system)
-    sys_ = result.scenario.system
+    system = result.scenario.system
     k = len(result.t) // 2
     scene.show_sample(result, k)
     for i, qi in ((1, result.q[k, :3]), (2, result.q[k, 3:])):
-        pts = arm_points_world(i, qi, sys_.lengths[i - 1], sys_.geom)
+        pts = arm_points_world(i, qi, system.lengths[i - 1], system.geom)
         for j in (1, 2, 3):
             h = scene.nodes[f"/robot{i}/link{j}"]
             np.testing.assert_allclose(h.position[:2], pts[j - 1], atol=1e-12)
             w, z = h.wxyz[0], h.wxyz[3]
             ang = 2.0 * math.atan2(z, w)
-            length = sys_.lengths[i - 1][j - 1]
+            length = system.lengths[i - 1][j - 1]
             end = pts[j - 1] + length * np.array([math.cos(ang), math.sin(ang)])
             np.testing.assert_allclose(end, pts[j], atol=1e-9)
         # Both grippers hold the object: the tips are at its position.

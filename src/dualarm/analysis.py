@@ -221,8 +221,8 @@ def path_states(scenario=None, t=None) -> PathStates:
     sc = _scenario(scenario)
     t = np.linspace(0.0, 8.0, 161) if t is None else np.asarray(t, dtype=float).reshape(-1)
     traj = sc.trajectory.vector
-    sysm = sc.system
-    d3 = sysm.geometry.d3
+    system = sc.system
+    d3 = system.geometry.d3
     rp = np.empty((t.size, 2))
     rp_dot = np.empty((t.size, 2))
     q = np.empty((t.size, 6))
@@ -230,7 +230,7 @@ def path_states(scenario=None, t=None) -> PathStates:
     for k, tk in enumerate(t):
         r, rd, _ = desired_motion(float(tk), traj, d3)
         rp[k], rp_dot[k] = r, rd
-        q[k], qd[k] = manifold_state(r, rd, sysm.lengths, sysm.geom)
+        q[k], qd[k] = manifold_state(r, rd, system.lengths, system.geom)
     return PathStates(t=t, rp=rp, rp_dot=rp_dot, q=q, qd=qd)
 
 
@@ -286,8 +286,8 @@ def path_spectra(states: PathStates, system=None) -> PathSpectra:
     from dualarm.params import System
     from dualarm.reduced import reduced_dynamics, transformation_jacobian
 
-    sysm = System() if system is None else system
-    beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
+    system = System() if system is None else system
+    beta, lengths, geom = system.beta, system.lengths, system.geom
     n = states.t.size
     arm = np.empty((n, 2, 2))
     chain = np.empty((n, 2))
@@ -380,8 +380,8 @@ def condition_along_circle(x, system=None) -> CircleConditions:
     from dualarm.plant import manifold_state
     from dualarm.reduced import transformation_jacobian
 
-    sysm = System() if system is None else system
-    d3 = sysm.geometry.d3
+    system = System() if system is None else system
+    d3 = system.geometry.d3
     x = np.asarray(x, dtype=float).reshape(-1)
     out = np.full((4, x.size), np.inf)
     for k, xk in enumerate(x):
@@ -389,10 +389,10 @@ def condition_along_circle(x, system=None) -> CircleConditions:
             continue
         try:
             q, _ = manifold_state(
-                np.array([xk, -np.arcsin(xk / d3)]), np.zeros(2), sysm.lengths, sysm.geom
+                np.array([xk, -np.arcsin(xk / d3)]), np.zeros(2), system.lengths, system.geom
             )
         except ValueError:
             continue
-        out[0, k] = np.linalg.cond(transformation_jacobian(q, sysm.lengths, sysm.geom))
-        out[1:, k] = [np.linalg.cond(a) for a in jq_factors(q, sysm.lengths, sysm.geom)]
+        out[0, k] = np.linalg.cond(transformation_jacobian(q, system.lengths, system.geom))
+        out[1:, k] = [np.linalg.cond(a) for a in jq_factors(q, system.lengths, system.geom)]
     return CircleConditions(x=x, jq=out[0], arm1=out[1], arm2=out[2], S=out[3])

@@ -146,8 +146,8 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
     if qs is None:
         qs = path_configurations(scenario)
     qs = np.atleast_2d(np.asarray(qs, dtype=float))
-    sys = scenario.system
-    beta, lengths, geom = sys.beta, sys.lengths, sys.geom
+    system = scenario.system
+    beta, lengths, geom = system.beta, system.lengths, system.geom
     z = np.zeros(6)
     arm_lo, arm_hi = np.full(2, np.inf), np.zeros(2)
     kq_lo, kq_hi, c1, c2, kh_lo, kh_hi = np.inf, 0.0, 0.0, np.inf, np.inf, 0.0
@@ -218,8 +218,8 @@ def reaching_time_bound(
     c3 = 2.0 * lam_R / k_hi
     c4 = g.eps * np.sqrt(2.0 / k_hi)
     s0, q0 = initial_switching_function(scenario)
-    sys = scenario.system
-    H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+    system = scenario.system
+    H0 = reduced_dynamics(q0, np.zeros(6), system.beta, system.lengths, system.geom)[0]
     V0 = 0.5 * float(s0 @ H0 @ s0)
     t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
     return ReachingBound(

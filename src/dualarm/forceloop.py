@@ -61,10 +61,10 @@ class ForceLoop:
 
 def force_loop(scenario: Scenario, q: np.ndarray, qd: np.ndarray | None = None) -> ForceLoop:
     """Gamma, eig(K_f S-hat) and the K_f limit at configuration ``q`` (see module docstring)."""
-    sys = scenario.system
+    system = scenario.system
     qd = np.zeros(6) if qd is None else qd
-    H = reduced_dynamics(q, qd, sys.beta, sys.lengths, sys.geom)[0]
-    Hh = reduced_dynamics(q, qd, scenario.uncertainty.beta_hat, sys.lengths, sys.geom)[0]
+    H = reduced_dynamics(q, qd, system.beta, system.lengths, system.geom)[0]
+    Hh = reduced_dynamics(q, qd, scenario.uncertainty.beta_hat, system.lengths, system.geom)[0]
     S_hat = Hh[:4, :4] - H[:4, 4:] @ np.linalg.solve(H[4:, 4:], Hh[4:, :4])
     Kf = np.diag(scenario.gains.Kf_vector)
     Gamma = np.eye(4) - S_hat @ Kf

@@ -57,8 +57,8 @@ def compare_with_threebody(
     """
 
     sc = paper_scenario() if scenario is None else scenario
-    sysm = sc.system
-    beta, lengths, geom = sysm.beta, sysm.lengths, sysm.geom
+    system = sc.system
+    beta, lengths, geom = system.beta, system.lengths, system.geom
     rng = np.random.default_rng(seed)
     n = states.t.size
     tau = np.empty((n, 6))

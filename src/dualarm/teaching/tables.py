@@ -22,23 +22,23 @@ def scenario_table(scenario=None) -> str:
     actually uses (change the scenario and the table follows).
     """
     sc = paper_scenario() if scenario is None else scenario
-    sysm, unc, dist, gains, traj = (
+    system, unc, dist, gains, traj = (
         sc.system,
         sc.uncertainty,
         sc.disturbances,
         sc.gains,
         sc.trajectory,
     )
-    links = sysm.arm1.links
-    geo = sysm.geometry
+    links = system.arm1.links
+    geo = system.geometry
     w_x, w_f = traj.x_omega / np.pi, traj.fn_omega / np.pi
     rows = [
         ("link masses (each robot)", "$m_{i1}, m_{i2}, m_{i3}$", _v([lk.m for lk in links]), "kg"),
         ("link inertias", "$I_{i1}, I_{i2}, I_{i3}$", _v([lk.I for lk in links]), "kg m²"),
         ("centres of mass", "$l_{ic1}, l_{ic2}, l_{ic3}$", _v([lk.lc for lk in links]), "m"),
         ("link lengths", "$L_{i1}, L_{i2}, L_{i3}$", _v([lk.L for lk in links]), "m"),
-        ("lumped parameters (35)", r"$\beta_i$", _v(sysm.arm1.beta, ".4g"), "kg m², kg m"),
-        ("object mass, inertia", "$m_0, I_0$", _v(sysm.obj.beta), "kg, kg m²"),
+        ("lumped parameters (35)", r"$\beta_i$", _v(system.arm1.beta, ".4g"), "kg m², kg m"),
+        ("object mass, inertia", "$m_0, I_0$", _v(system.obj.beta), "kg, kg m²"),
         ("bases at $(-d_1, 0)$, $(d_2, 0)$", "$d_1, d_2$", _v([geo.d1, geo.d2]), "m"),
         ("radius of the circle (37)", "$d_3$", f"{geo.d3:g}", "m"),
         ("load sharing (10)", r"$\alpha$", f"{geo.alpha:g}", "-"),

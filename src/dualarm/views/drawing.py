@@ -200,9 +200,9 @@ def draw_scene(
     >>> import numpy as np
     >>> from dualarm.plant import manifold_state
     >>> from dualarm.params import System
-    >>> sys_ = System()
-    >>> q, _ = manifold_state([-0.5, 0.796], [0.0, 0.0], sys_.lengths, sys_.geom)
-    >>> fig = draw_scene(q, sys_)
+    >>> system = System()
+    >>> q, _ = manifold_state([-0.5, 0.796], [0.0, 0.0], system.lengths, system.geom)
+    >>> fig = draw_scene(q, system)
     """
     q = _validate.array(q, "q", (6,))
     alpha = _validate.real(alpha, "alpha", lo=0.0, hi=1.0)

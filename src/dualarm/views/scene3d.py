@@ -161,8 +161,8 @@ class Scene3D:
 
     def _build(self) -> None:
         sc = self.server.scene
-        sys_ = self.system
-        d1, d2, d3 = sys_.geom[0], sys_.geom[1], sys_.geom[2]
+        system = self.system
+        d1, d2, d3 = system.geom[0], system.geom[1], system.geom[2]
         sc.set_up_direction("+y")
         with contextlib.suppress(AttributeError):
             self.server.initial_camera.position = (0.0, 0.3, 2.4)
@@ -203,7 +203,7 @@ class Scene3D:
                 ),
             )
             for j in (1, 2, 3):
-                length = float(sys_.lengths[i - 1][j - 1])
+                length = float(system.lengths[i - 1][j - 1])
                 base = f"/robot{i}/link{j}"
                 self._add(base, sc.add_frame(base, show_axes=False))
                 self._add(
@@ -223,7 +223,7 @@ class Scene3D:
                         f"{base}/joint", radius=_JOINT_RADIUS, color=(245, 245, 245), subdivisions=2
                     ),
                 )
-            l3 = float(sys_.lengths[i - 1][2])
+            l3 = float(system.lengths[i - 1][2])
             g = f"/robot{i}/link3/gripper"
             for part, dims, pos in (
                 ("palm", (0.02, 0.09, 0.05), (l3 - 0.035, 0.0, 0.0)),
@@ -266,8 +266,8 @@ class Scene3D:
         (default: robot 1's tip pose), the arrows for ``f`` = [f_int (3); f_n] and the desired
         marker at ``p_des``."""
         q = np.asarray(q, dtype=float)
-        sys_ = self.system
-        lengths, geom = sys_.lengths, sys_.geom
+        system = self.system
+        lengths, geom = system.lengths, system.geom
         tips = {}
         for i, qi in ((1, q[:3]), (2, q[3:])):
             pts = arm_points_world(i, qi, lengths[i - 1], geom)
