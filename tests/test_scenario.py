@@ -12,12 +12,12 @@ from dualarm.scenario import DesiredTrajectory, Gains, desired_force, desired_mo
 
 def test_paper_values():
     sc = paper_scenario()
-    g = sc.gains
-    assert np.array_equal(np.diag(g.R_matrix), [2000, 2000, 2000, 2000, 1000, 1000])
-    assert g.eps == 1.0
-    assert np.array_equal(g.Delta_vector, [0.03, 0.03, 0.03, 0.05, 0.05, 0.03])
-    assert np.array_equal(g.Kf_vector, [0.02] * 4) and np.array_equal(g.Kp_vector, [15, 15])
-    assert g.switching == "sat"
+    gains = sc.gains
+    assert np.array_equal(np.diag(gains.R_matrix), [2000, 2000, 2000, 2000, 1000, 1000])
+    assert gains.eps == 1.0
+    assert np.array_equal(gains.Delta_vector, [0.03, 0.03, 0.03, 0.05, 0.05, 0.03])
+    assert np.array_equal(gains.Kf_vector, [0.02] * 4) and np.array_equal(gains.Kp_vector, [15, 15])
+    assert gains.switching == "sat"
     assert sc.Ts == 1e-3 and tuple(sc.initial_error) == (0.0, 0.0)
     assert np.allclose(sc.uncertainty.beta_hat, [10, 2] + [14, 4, 0.3, 10, 4, 0.1] * 2)
     assert np.allclose(sc.system.geom, [1, 1, 0.7, 0.5, 9.8])

@@ -51,8 +51,8 @@ def test_switching_function_stays_in_boundary_layer(paper_run):
 
 def test_position_error_inside_guaranteed_precision(paper_run):
     r = paper_run
-    g = r.scenario.gains
-    precision = g.Delta_vector[4:] / g.Kp_vector  # (3.33 mm, 2 mrad)
+    gains = r.scenario.gains
+    precision = gains.Delta_vector[4:] / gains.Kp_vector  # (3.33 mm, 2 mrad)
     t1 = measured_reaching_time(r)
     after = r.t >= t1
     e1 = np.abs(r.e_p[after][0])
@@ -63,8 +63,8 @@ def test_position_error_inside_guaranteed_precision(paper_run):
 
 def test_force_tracking_from_integral_bound(paper_run):
     r = paper_run
-    g = r.scenario.gains
-    Delta_f, Kf = g.Delta_vector[:4], g.Kf_vector
+    gains = r.scenario.gains
+    Delta_f, Kf = gains.Delta_vector[:4], gains.Kf_vector
     # |int e_f| <= Delta_f / K_f: this is |s_f| <= Delta_f
     assert np.all(np.abs(r.int_ef) <= Delta_f / Kf)
     # mean force error over every 1 s window

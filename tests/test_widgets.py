@@ -71,14 +71,14 @@ def test_update_reruns_with_exactly_the_slider_values():
     assert out.ok, out.message
     sc = out.result.scenario
     assert sc is out.scenario
-    g, paper = sc.gains, paper_scenario().gains
-    np.testing.assert_array_equal(np.diag(g.R_matrix), [500.0] * 4 + [300.0] * 2)
-    assert g.eps == 2.0
+    gains, paper = sc.gains, paper_scenario().gains
+    np.testing.assert_array_equal(np.diag(gains.R_matrix), [500.0] * 4 + [300.0] * 2)
+    assert gains.eps == 2.0
     np.testing.assert_array_equal(
-        g.Delta_vector, np.r_[paper.Delta_vector[:4] * 2.0, paper.Delta_vector[4:] * 0.5]
+        gains.Delta_vector, np.r_[paper.Delta_vector[:4] * 2.0, paper.Delta_vector[4:] * 0.5]
     )
-    np.testing.assert_array_equal(g.Kf_vector, [0.01] * 4)
-    np.testing.assert_array_equal(g.Kp_vector, [10.0] * 2)
+    np.testing.assert_array_equal(gains.Kf_vector, [0.01] * 4)
+    np.testing.assert_array_equal(gains.Kp_vector, [10.0] * 2)
     assert sc.Ts == 0.002
     assert tuple(sc.initial_error) == (0.03, 0.01)
     assert out.result.t[-1] == pytest.approx(T_SHORT)
@@ -263,7 +263,7 @@ def test_reaching_grid_has_one_panel_per_pair():
     assert len(grid.stack.children) == 2
     assert all(len(inner.children) == 2 for inner in grid.stack.children)
     sc = [[o.scenario.gains for o in row] for row in grid.outputs]
-    assert [g.eps for g in sc[0]] == [1.0, 100.0]
+    assert [row_gains.eps for row_gains in sc[0]] == [1.0, 100.0]
     assert sc[1][0].R_matrix[0, 0] == 4.0 * sc[0][0].R_matrix[0, 0]
     t_max = np.array([[o.t_max for o in row] for row in grid.outputs])
     assert np.all(np.diff(t_max, axis=0) < 0) and np.all(np.diff(t_max, axis=1) < 0)

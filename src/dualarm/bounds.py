@@ -213,10 +213,10 @@ def reaching_time_bound(
     """
     b = inertia_bounds(scenario, qs)
     k_lo, k_hi = b.kr(method)
-    g = scenario.gains
-    lam_R = float(np.linalg.eigvalsh(g.R_matrix)[0])
+    gains = scenario.gains
+    lam_R = float(np.linalg.eigvalsh(gains.R_matrix)[0])
     c3 = 2.0 * lam_R / k_hi
-    c4 = g.eps * np.sqrt(2.0 / k_hi)
+    c4 = gains.eps * np.sqrt(2.0 / k_hi)
     s0, q0 = initial_switching_function(scenario)
     system = scenario.system
     H0 = reduced_dynamics(q0, np.zeros(6), system.beta, system.lengths, system.geom)[0]

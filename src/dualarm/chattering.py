@@ -23,8 +23,8 @@ def guaranteed_precision(result: SimResult) -> np.ndarray:
     K_p, so |s_p,i| <= Delta_i for all t >= t1 gives |e_p,i(t)| <= Delta_i / K_p,i once the
     transient exp(-K_p (t - t1)) has decayed. Units m and rad.
     """
-    g = result.scenario.gains
-    return g.Delta_vector[4:] / g.Kp_vector
+    gains = result.scenario.gains
+    return gains.Delta_vector[4:] / gains.Kp_vector
 
 
 @dataclass(frozen=True)

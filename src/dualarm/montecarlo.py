@@ -199,8 +199,8 @@ def precision_ratio(result: SimResult, t_after: float = 1.0) -> float:
     K_p,theta)): <= 1 means the guaranteed precision is kept; inf for a run that stopped early."""
     if not result.success:
         return float("inf")
-    g = result.scenario.gains
-    precision = g.Delta_vector[4:] / g.Kp_vector
+    gains = result.scenario.gains
+    precision = gains.Delta_vector[4:] / gains.Kp_vector
     late = result.t >= t_after
     return float(np.max(np.abs(result.e_p[late]) / precision))
 
@@ -295,7 +295,7 @@ def monte_carlo(
                 worst_err = np.maximum(worst_err, np.max(np.abs(r.e_p[late]), axis=0))
             else:
                 n_failed += 1
-    g = base.gains
+    gains = base.gains
     worst = int(np.argmax(ratio))
     return MonteCarloResult(
         n_runs=n_runs,
@@ -304,7 +304,7 @@ def monte_carlo(
         worst_index=worst,
         worst_ratio=float(ratio[worst]),
         worst_error=worst_err,
-        precision=g.Delta_vector[4:] / g.Kp_vector,
+        precision=gains.Delta_vector[4:] / gains.Kp_vector,
         n_failed=n_failed,
         beta=np.array([sc.system.beta for sc in scenarios]),
         worst_scenario=scenarios[worst],

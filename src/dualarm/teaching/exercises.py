@@ -594,9 +594,9 @@ def check_guaranteed_precision(precision_mm, kp_for_1mm) -> CheckResult:
     if isinstance(k, CheckResult):
         return k
 
-    g = Gains()
-    expected_p = g.Delta_vector[4] / g.Kp_vector[0] * 1e3
-    expected_k = g.Delta_vector[4] / 1e-3
+    gains = Gains()
+    expected_p = gains.Delta_vector[4] / gains.Kp_vector[0] * 1e3
+    expected_k = gains.Delta_vector[4] / 1e-3
     if isclose(p, expected_p / 1e3, rel_tol=1e-2):
         return CheckResult(False, "That is in metres: the question asks for millimetres.")
     if not isclose(p, expected_p, rel_tol=1e-2):

@@ -52,8 +52,8 @@ def _finish(fig: Figure, result: SimResult, title: str) -> Figure:
 
 
 def _guaranteed_precision(result: SimResult) -> np.ndarray:
-    g = result.scenario.gains
-    return g.Delta_vector[4:] / g.Kp_vector
+    gains = result.scenario.gains
+    return gains.Delta_vector[4:] / gains.Kp_vector
 
 
 def fig3_tracking_error(result: SimResult, show_precision: bool = True) -> Figure:
@@ -123,12 +123,12 @@ def fig5_contact_force(result: SimResult) -> Figure:
 def fig6_switching_functions(result: SimResult) -> Figure:
     """Fig. 6: the switching functions s_i (22), with the boundary layer +-Delta_i."""
     fig, axes = _figure(3, 2, height=2.0, width=8.0)
-    g = result.scenario.gains
+    gains = result.scenario.gains
     for k, ax in enumerate(axes.T.flat):
         ax.plot(result.t, result.s[:, k], color=style.ROLE["actual"])
-        if g.switching == "sat":
+        if gains.switching == "sat":
             for sgn in (1, -1):
-                ax.axhline(sgn * g.Delta_vector[k], color=style.ROLE["bound"], ls="--", lw=1.0)
+                ax.axhline(sgn * gains.Delta_vector[k], color=style.ROLE["bound"], ls="--", lw=1.0)
         ax.set_ylabel(S_LABELS[k], fontsize=9)
     for ax in axes[-1]:
         ax.set_xlabel("t [s]")

@@ -224,13 +224,13 @@ class Scene3D:
                     ),
                 )
             l3 = float(system.lengths[i - 1][2])
-            g = f"/robot{i}/link3/gripper"
+            gripper = f"/robot{i}/link3/gripper"
             for part, dims, pos in (
                 ("palm", (0.02, 0.09, 0.05), (l3 - 0.035, 0.0, 0.0)),
                 ("finger_a", (0.05, 0.012, 0.05), (l3 - 0.01, 0.04, 0.0)),
                 ("finger_b", (0.05, 0.012, 0.05), (l3 - 0.01, -0.04, 0.0)),
             ):
-                name = f"{g}/{part}"
+                name = f"{gripper}/{part}"
                 self._add(name, sc.add_box(name, color=color, dimensions=dims, position=pos))
         self._add("/object", sc.add_frame("/object", show_axes=False))
         self._add(

@@ -118,16 +118,16 @@ def base_values(scenario: Scenario | None = None, t_final: float = 8.0) -> dict:
     a block); the Delta factors are 1.
     """
     sc = paper_scenario() if scenario is None else scenario
-    g = sc.gains
-    r = np.diag(g.R_matrix)
+    gains = sc.gains
+    r = np.diag(gains.R_matrix)
     return {
         "R_f": float(r[0]),
         "R_p": float(r[4]),
-        "eps": float(g.eps),
+        "eps": float(gains.eps),
         "Delta_f_scale": 1.0,
         "Delta_p_scale": 1.0,
-        "Kf": float(g.Kf_vector[0]),
-        "Kp": float(g.Kp_vector[0]),
+        "Kf": float(gains.Kf_vector[0]),
+        "Kp": float(gains.Kp_vector[0]),
         "Ts": float(sc.Ts),
         "dx": float(sc.initial_error[0]),
         "dtheta": float(sc.initial_error[1]),
@@ -147,12 +147,12 @@ def scenario_from_values(values: dict, base: Scenario | None = None) -> Scenario
     if unknown:
         raise ValueError(f"unknown explorer values {sorted(unknown)}; known: {list(SLIDERS)}")
     v = {**base_values(base), **values}
-    g = base.gains
-    delta = g.Delta_vector.copy()
+    base_gains = base.gains
+    delta = base_gains.Delta_vector.copy()
     delta[:4] *= v["Delta_f_scale"]
     delta[4:] *= v["Delta_p_scale"]
     gains = replace(
-        g,
+        base_gains,
         R=(float(v["R_f"]),) * 4 + (float(v["R_p"]),) * 2,
         eps=float(v["eps"]),
         Delta=tuple(float(d) for d in delta),
@@ -229,7 +229,7 @@ def dashboard(result: SimResult, t_max: float = math.nan, t_reach: float = math.
     +-1, t_max (26) and the measured reaching time (Fig. 6); the torques of both robots (Figs.
     7-8).
     """
-    g = result.scenario.gains
+    gains = result.scenario.gains
     # At most ~2000 points per curve: the PNG looks the same and draws several times faster.
     step = max(1, len(result.t) // 2000)
     result = _decimated(result, step)
@@ -237,7 +237,7 @@ def dashboard(result: SimResult, t_max: float = math.nan, t_reach: float = math.
     with style.context():
         fig = Figure(figsize=(10.0, 9.0), layout="constrained")
         ax = fig.subplots(4, 2, sharex=True)
-        prec = g.Delta_vector[4:] / g.Kp_vector
+        prec = gains.Delta_vector[4:] / gains.Kp_vector
         for k, (sc, lab) in enumerate(((1e3, "$e_x$ [mm]"), (1e3, r"$e_\theta$ [mrad]"))):
             a = ax[0, k]
             a.plot(t, result.e_p[:, k] * sc, color=style.ROLE["actual"])
@@ -256,7 +256,7 @@ def dashboard(result: SimResult, t_max: float = math.nan, t_reach: float = math.
         )
         a.set_ylabel("$f_n$ [N]")
         a.legend(loc="upper right", fontsize=8)
-        sn = result.s / g.Delta_vector
+        sn = result.s / gains.Delta_vector
         for col, idx, name in ((0, range(4), "f"), (1, range(4, 6), "p")):
             a = ax[2, col]
             for k in idx:
@@ -681,15 +681,15 @@ def reaching_scenario(values: dict, base: Scenario | None = None) -> Scenario:
     """
     v = _check_reaching_values(values)
     base = reaching_base(base)
-    g = base.gains
-    r = np.asarray(g.R, dtype=float)
+    gains = base.gains
+    r = np.asarray(gains.R, dtype=float)
     scaled_r = r * v["R_scale"]
     R = tuple(float(x) for x in scaled_r) if r.shape == (6,) else scaled_r
-    eps = g.eps if v["eps"] is None else v["eps"]
-    delta = tuple(float(d) for d in g.Delta_vector * v["Delta_scale"])
-    if v["R_scale"] == 1.0 and v["Delta_scale"] == 1.0 and eps == g.eps:
+    eps = gains.eps if v["eps"] is None else v["eps"]
+    delta = tuple(float(d) for d in gains.Delta_vector * v["Delta_scale"])
+    if v["R_scale"] == 1.0 and v["Delta_scale"] == 1.0 and eps == gains.eps:
         return base
-    return replace(base, gains=replace(g, R=R, eps=float(eps), Delta=delta))
+    return replace(base, gains=replace(gains, R=R, eps=float(eps), Delta=delta))
 
 
 def reaching_horizon(t_max: float) -> float:
@@ -789,12 +789,13 @@ def reaching_update(
     env = reaching_envelope(result.t[phase], bound)
     norm = np.linalg.norm(result.s[phase], axis=1)
     ratio = float(np.max(norm / env)) if bound.t_max > 0 and np.all(env > 0) else math.nan
-    g = scenario.gains
-    lam_r = float(np.linalg.eigvalsh(g.R_matrix)[0])
+    gains = scenario.gains
+    lam_r = float(np.linalg.eigvalsh(gains.R_matrix)[0])
     reach = f"{t_reach:.3f} s" if math.isfinite(t_reach) else "not reached"
     head = "completed" if result.success else f"DIVERGED: {result.message}"
     message = (
-        f"{head}; λ_min(R) = {lam_r:.4g}, ε = {g.eps:.3g}, Δ × {values.get('Delta_scale', 1.0):.3g}"
+        f"{head}; λ_min(R) = {lam_r:.4g}, ε = {gains.eps:.3g}, "
+        f"Δ × {values.get('Delta_scale', 1.0):.3g}"
         f": measured reaching time {reach}, t_max (26) = {bound.t_max:.3f} s; "
         f"max ‖s‖ / envelope (28) = {ratio:.3f} (≤ 1: the envelope holds)"
     )
