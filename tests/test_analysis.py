@@ -22,14 +22,14 @@ def spectra(states):
 
 def test_arm_inertia_bounds_against_random_configurations():
     arm = ArmParams()
-    b = an.arm_inertia_bounds(arm.beta, arm.lengths, n=61)
+    b = an.arm_inertia_bounds(arm.beta, arm.Li, n=61)
     rng = np.random.default_rng(0)
     for _ in range(300):
         q = rng.uniform(-np.pi, np.pi, 3)
-        lam = np.linalg.eigvalsh(arm_dynamics(q, np.zeros(3), arm.beta, arm.lengths, 9.8)[0])
+        lam = np.linalg.eigvalsh(arm_dynamics(q, np.zeros(3), arm.beta, arm.Li, 9.8)[0])
         assert b.k_lo <= lam[0] + 1e-12 and lam[-1] <= b.k_hi + 1e-12
     # the extremes are at the stretched arm, where a grid with 0 in it finds them exactly
-    M0 = arm_dynamics(np.zeros(3), np.zeros(3), arm.beta, arm.lengths, 9.8)[0]
+    M0 = arm_dynamics(np.zeros(3), np.zeros(3), arm.beta, arm.Li, 9.8)[0]
     lam0 = np.linalg.eigvalsh(M0)
     assert b.k_lo == pytest.approx(lam0[0], rel=1e-12)
     assert b.k_hi == pytest.approx(lam0[-1], rel=1e-12)
@@ -40,8 +40,8 @@ def test_arm_inertia_bounds_ignore_q1():
     """M_i does not depend on q_i1: the bounds are those of the whole joint space."""
     arm = ArmParams()
     q = np.array([0.3, -1.0, 0.4])
-    M_a = arm_dynamics(q, np.zeros(3), arm.beta, arm.lengths, 9.8)[0]
-    M_b = arm_dynamics(q + [2.0, 0, 0], np.zeros(3), arm.beta, arm.lengths, 9.8)[0]
+    M_a = arm_dynamics(q, np.zeros(3), arm.beta, arm.Li, 9.8)[0]
+    M_b = arm_dynamics(q + [2.0, 0, 0], np.zeros(3), arm.beta, arm.Li, 9.8)[0]
     np.testing.assert_allclose(M_a, M_b, rtol=0, atol=1e-14)
 
 
@@ -60,10 +60,10 @@ def test_skew_defect_detects_a_wrong_C():
     arm = ArmParams()
     rng = np.random.default_rng(1)
     q, qd = rng.normal(size=3), rng.normal(size=3)
-    _, C, _ = arm_dynamics(q, qd, arm.beta, arm.lengths, 9.8)
+    _, C, _ = arm_dynamics(q, qd, arm.beta, arm.Li, 9.8)
 
     def inertia(x):
-        return arm_dynamics(x, qd, arm.beta, arm.lengths, 9.8)[0]
+        return arm_dynamics(x, qd, arm.beta, arm.Li, 9.8)[0]
 
     _, good = an.skew_defect(inertia, C, q, qd)
     # another factorisation with the same C qd: add a b^T with b orthogonal to qd

@@ -39,7 +39,7 @@ from model_helpers import (
 )
 
 PAPER_BETA = ArmParams().beta
-PAPER_L = ArmParams().lengths
+PAPER_L = ArmParams().Li
 
 
 def _record(key, value):

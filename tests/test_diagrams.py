@@ -17,8 +17,8 @@ from dualarm.views.diagrams import draw_arm, drawn_points  # noqa: E402
 def test_drawn_tip_is_the_forward_kinematics(i):
     arm = ArmParams()
     q = np.array([2.03, -2.44, 0.93])
-    tip = drawn_points(q, arm.lengths, i)[3]
-    x = forward_kinematics(q, arm.lengths)
+    tip = drawn_points(q, arm.Li, i)[3]
+    x = forward_kinematics(q, arm.Li)
     assert tip[0] == pytest.approx(x[0] if i == 1 else -x[0])  # robot 2 is mirrored
     assert tip[1] == pytest.approx(x[1])
 

@@ -26,7 +26,7 @@ def data():
         "path": path,
         "spectra": an.path_spectra(path),
         "ib": inertia_bounds(sc),
-        "arm_bounds": an.arm_inertia_bounds(arm.beta, arm.lengths, n=21),
+        "arm_bounds": an.arm_inertia_bounds(arm.beta, arm.Li, n=21),
         "cmp": compare_with_threebody(path),
         "circle": an.condition_along_circle(np.linspace(-0.69, 0.69, 15)),
     }

@@ -63,6 +63,8 @@ def test_beta_reproduces_the_physical_model(links):
 def test_paper_values():
     s = System()
     np.testing.assert_array_equal(s.lengths, [[1.0, 1.0, 0.2], [1.0, 1.0, 0.2]])
+    np.testing.assert_array_equal(s.arm1.Li, [1.0, 1.0, 0.2])  # one arm's (3,): Li, not lengths
+    assert s.lengths.shape == (2, 3) and not hasattr(s.arm1, "lengths")
     np.testing.assert_array_equal(s.geom, [1.0, 1.0, 0.7, 0.5, 9.8])
     np.testing.assert_allclose(
         s.beta, [20, 4, 23.52, 7.02, 0.52, 17, 7, 0.2, 23.52, 7.02, 0.52, 17, 7, 0.2], atol=1e-12

@@ -272,8 +272,11 @@ def arm_dynamics_kernel(qi, qdi, beta_i, Li, g):
 def arm_dynamics(q, qd, beta, lengths, g):
     """Inertia matrix, Christoffel-form Coriolis matrix and gravity of ONE arm, Eq. (34).
 
-    Public, validated entry point (kept stable for callers outside the package); the model itself is
-    :func:`arm_dynamics_kernel`.
+    Public, validated entry point, its signature kept stable for callers outside the package; the
+    model itself is :func:`arm_dynamics_kernel`. Here ``q``, ``qd``, ``beta`` and ``lengths`` are
+    one arm's (3,), (3,), (6,) and (3,) arrays: the package elsewhere calls these ``qi``, ``qdi``,
+    ``beta_i`` and ``Li`` and keeps ``lengths`` for the (2, 3) array of both arms
+    (CONTRIBUTING.md, Conventions).
 
     Parameters
     ----------
@@ -282,7 +285,7 @@ def arm_dynamics(q, qd, beta, lengths, g):
     beta : array_like (6,)
         Base parameters [beta_1 .. beta_6] of Eq. (35) [kg m^2 x 3, kg m x 3].
     lengths : array_like (3,)
-        Link lengths [L1, L2, L3] [m], > 0 (L3 does not enter (34)).
+        This arm's link lengths [L_i1, L_i2, L_i3] [m], > 0 (L_i3 does not enter (34)).
     g : float
         Gravitational acceleration [m/s^2] along -y.
 

@@ -1,8 +1,8 @@
 """Physical parameters of the Section IV scenario as frozen dataclasses.
 
 The model kernels never see these objects: each container turns into the plain arrays of the
-internal API through a property (``.beta``, ``.lengths``, ``.vector``, ``.geom``). Defaults are
-the paper's values (Section IV); SI units throughout (kg, m, s, rad, N, N m).
+internal API through a property (``.beta``, ``.Li``, ``.lengths``, ``.vector``, ``.geom``).
+Defaults are the paper's values (Section IV); SI units throughout (kg, m, s, rad, N, N m).
 
 Orderings (CONTRIBUTING.md, Conventions):
 
@@ -113,8 +113,9 @@ class ArmParams:
     ----------
     beta : ndarray (6,)
         Eq. (35); with the paper's links [23.52, 7.02, 0.52, 17, 7, 0.2].
-    lengths : ndarray (3,)
-        [L_i1, L_i2, L_i3] [m].
+    Li : ndarray (3,)
+        [L_i1, L_i2, L_i3] [m], this arm's link lengths (``lengths`` is always the (2, 3) array
+        of both arms, :attr:`System.lengths`).
     """
 
     links: tuple[Link, Link, Link] = PAPER_LINKS
@@ -130,7 +131,7 @@ class ArmParams:
         return arm_beta(self.links)
 
     @property
-    def lengths(self) -> np.ndarray:
+    def Li(self) -> np.ndarray:
         return np.array([lk.L for lk in self.links])
 
 
@@ -307,7 +308,7 @@ class System:
 
     @property
     def lengths(self) -> np.ndarray:
-        return np.stack([self.arm1.lengths, self.arm2.lengths])
+        return np.stack([self.arm1.Li, self.arm2.Li])
 
     @property
     def geom(self) -> np.ndarray:

@@ -275,7 +275,7 @@ def check_arm_inertia_bounds(
         )
 
     arm = ArmParams()
-    paper = arm_inertia_bounds(arm.beta, arm.lengths)
+    paper = arm_inertia_bounds(arm.beta, arm.Li)
     if isclose(hi, paper.k_hi, rel_tol=1e-2):
         return CheckResult(
             False,

@@ -135,7 +135,7 @@ def draw_arm(
     if i not in (1, 2):
         raise ValueError(f"i must be 1 or 2, got {i!r}")
     arm = ArmParams() if arm is None else arm
-    Li = arm.lengths
+    Li = arm.Li
     lc = np.array([lk.lc for lk in arm.links])
     color = style.ROLE[f"robot{i}"]
     pts = drawn_points(qi, Li, i)
