@@ -10,11 +10,12 @@ scenario so that the book can show numbers and figures instead of claims:
 * :func:`path_spectra`: eigenvalues of M_i (34), M (13) and H (19), and the singular values of J_q
   (17) along the path.
   (The constants of Properties 4 and 7 over the path are :func:`dualarm.bounds.inertia_bounds`.)
-* :func:`scenario_table`: every number of Section IV, as a Markdown table.
-* :func:`compare_with_threebody`: the accelerations and multipliers of the joint-space model
-  (12) against the independent three-body model, along a path.
 * :func:`condition_along_circle`: the condition number of J_q for the object resting anywhere on
   the upper half of the circle, which shows where the coordinates r_p = [x, theta] break down.
+
+The table of Section IV's numbers is :func:`dualarm.teaching.tables.scenario_table`; the
+comparison with the independent three-body model is
+:func:`dualarm.checks.compare.compare_with_threebody`.
 
 All functions take plain numbers or the frozen parameter classes of :mod:`dualarm.params` and
 :mod:`dualarm.scenario`, and return arrays or small frozen records.
@@ -28,6 +29,10 @@ import numpy as np
 
 from dualarm.arm import arm_dynamics_kernel
 from dualarm.closed_chain import chain_dynamics, grasp_jacobian
+from dualarm.params import System
+from dualarm.plant import manifold_state
+from dualarm.reduced import reduced_dynamics, transformation_jacobian
+from dualarm.scenario import desired_motion, paper_scenario
 
 __all__ = [
     "ArmInertiaBounds",
@@ -194,11 +199,7 @@ class PathStates:
 
 
 def _scenario(scenario):
-    if scenario is None:
-        from dualarm.scenario import paper_scenario
-
-        return paper_scenario()
-    return scenario
+    return paper_scenario() if scenario is None else scenario
 
 
 def path_states(scenario=None, t=None) -> PathStates:
@@ -215,8 +216,6 @@ def path_states(scenario=None, t=None) -> PathStates:
     t : array_like, optional
         Times [s]; default 161 samples over [0, 8] s.
     """
-    from dualarm.plant import manifold_state
-    from dualarm.scenario import desired_motion
 
     sc = _scenario(scenario)
     t = np.linspace(0.0, 8.0, 161) if t is None else np.asarray(t, dtype=float).reshape(-1)
@@ -283,8 +282,6 @@ def path_spectra(states: PathStates, system=None) -> PathSpectra:
     system : System, optional
         The plant (default the paper's).
     """
-    from dualarm.params import System
-    from dualarm.reduced import reduced_dynamics, transformation_jacobian
 
     system = System() if system is None else system
     beta, lengths, geom = system.beta, system.lengths, system.geom
@@ -327,7 +324,6 @@ def jq_factors(q, lengths, geom) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     S those of the choice of coordinates (it depends only on J_c, i.e. on where on the circle
     the object is, and on alpha).
     """
-    from dualarm.reduced import transformation_jacobian
 
     A1 = grasp_jacobian(1, q[0:3], lengths[0])
     A2 = grasp_jacobian(2, q[3:6], lengths[1])
@@ -376,9 +372,6 @@ def condition_along_circle(x, system=None) -> CircleConditions:
         Positions [m].
     system : System, optional
     """
-    from dualarm.params import System
-    from dualarm.plant import manifold_state
-    from dualarm.reduced import transformation_jacobian
 
     system = System() if system is None else system
     d3 = system.geometry.d3

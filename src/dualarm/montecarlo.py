@@ -29,6 +29,7 @@ assertions in a few seconds.
 from __future__ import annotations
 
 import os
+import time
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -315,7 +316,6 @@ def monte_carlo(
 
 
 def main() -> None:  # pragma: no cover - a report for the command line
-    import time
 
     t0 = time.perf_counter()
     grid = reaching_time_grid()

@@ -12,6 +12,8 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass
 
+from dualarm.teaching.apiref import label
+
 __all__ = ["Entry", "EQUATIONS", "resolve", "as_markdown"]
 
 
@@ -131,7 +133,6 @@ def resolve(path: str):
 def as_markdown() -> str:
     """The map as a MyST Markdown table: equation, what it is, functions (linked to their
     entries in the API reference), tests."""
-    from dualarm.teaching.apiref import label
 
     rows = ["| Eq. | What | Implemented by | Checked by |", "|---|---|---|---|"]
     for e in EQUATIONS:

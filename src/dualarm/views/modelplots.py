@@ -12,7 +12,10 @@ import numpy as np
 from matplotlib import pyplot as plt
 from matplotlib.figure import Figure
 
+from dualarm.analysis import path_states
+from dualarm.scenario import desired_force, desired_motion
 from dualarm.views import style
+from dualarm.views.drawing import draw_scene
 
 __all__ = [
     "desired_task",
@@ -31,7 +34,6 @@ _FORCE_NAMES = (r"$f_{int,x}$ [N]", r"$f_{int,y}$ [N]", r"$m_{int,z}$ [N m]", r"
 
 def desired_task(scenario, t_final: float = 8.0) -> Figure:
     """x_d, theta_d and f_nd of (38) over [0, t_final] s (chapter 1)."""
-    from dualarm.scenario import desired_force, desired_motion
 
     t = np.linspace(0.0, t_final, 401)
     traj = scenario.trajectory.vector
@@ -54,8 +56,6 @@ def desired_task(scenario, t_final: float = 8.0) -> Figure:
 
 def task_snapshots(scenario, times=(0.0, 1.0, 2.0, 3.0, 4.0)) -> Figure:
     """The whole chain at several instants of the desired path, earlier ones faint (chapter 1)."""
-    from dualarm.analysis import path_states
-    from dualarm.views.drawing import draw_scene
 
     snap = path_states(scenario, t=times)
     with style.context():

@@ -30,6 +30,7 @@ import math
 import threading
 
 import numpy as np
+from IPython.display import HTML, IFrame
 
 from dualarm.params import System
 from dualarm.simulate import SimResult
@@ -97,7 +98,7 @@ def _quiet(enabled: bool = True):
     if not enabled:
         yield
         return
-    import rich
+    import rich  # with viser: imported when a server starts, not when the module loads
 
     console = rich.get_console()
     before = console.quiet
@@ -115,6 +116,8 @@ def start_server(port: int = 0, quiet: bool = True):
     ``quiet`` swallows the banner viser prints. Stop it with :func:`stop_server` (quiet) or
     ``server.stop()``.
     """
+    # viser is a large import (a web-server stack): it loads only when a scene is served, so that
+    # importing dualarm.views.scene3d stays cheap.
     import viser
 
     with _quiet(quiet):
@@ -389,7 +392,6 @@ def replay(result: SimResult, port: int = 0, forces: bool = True):
 
 def iframe(server, height: int = 480):
     """An IPython IFrame showing the live viewer of ``server`` (on 127.0.0.1)."""
-    from IPython.display import IFrame
 
     return IFrame(f"http://127.0.0.1:{server.get_port()}/", width="100%", height=height)
 
@@ -440,7 +442,6 @@ def show_recording(result: SimResult, height: int = 460, **kwargs):
 
     Display it as a cell's last line; the static book keeps it and replays it offline.
     """
-    from IPython.display import HTML
 
     page = _html.escape(recording_html(result, **kwargs), quote=True)
     # Wrapped in a div: IPython warns about a bare <iframe> in HTML.
