@@ -24,7 +24,7 @@ def test_compare_with_threebody_agrees(states):
 def test_compare_with_threebody_without_noise_holds_the_desired_force(states):
     sc = paper_scenario()
     cmp = compare_with_threebody(states, noise=0.0)
-    fd = np.array([desired_force(t, sc.trajectory.vector) for t in states.t])
+    f_d = np.array([desired_force(t, sc.trajectory.vector) for t in states.t])
     # at the desired velocities the static torque is not exactly the right one (Coriolis terms),
     # but the forces stay within a few newtons of f_d
-    assert np.abs(cmp.f_chain - fd).max() < 10.0
+    assert np.abs(cmp.f_chain - f_d).max() < 10.0

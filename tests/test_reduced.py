@@ -153,9 +153,9 @@ def test_transformed_equation_18(state, qdd, beta):
     err = rel(lhs, Jinv.T @ (M @ qdd + C @ qd + G))
     record("(18) = J_q^-T (12)", err)
     assert err < 1e-11 * (1 + np.abs(beta).sum())
-    fd = np.arange(6.0)
+    f_tilde = np.arange(6.0)
     np.testing.assert_allclose(
-        rd.reduced_disturbance(q, fd, LENGTHS, GEOM), Jinv.T @ fd, rtol=1e-12, atol=1e-12
+        rd.reduced_disturbance(q, f_tilde, LENGTHS, GEOM), Jinv.T @ f_tilde, rtol=1e-12, atol=1e-12
     )
 
 

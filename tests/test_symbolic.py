@@ -233,5 +233,5 @@ def test_kinematics_against_complex_step(q, qd, link):
     # Jdot qd = d/dt (J qd) with qd frozen: central difference in q along qd
     eps = 1e-6
     Jd = S.numeric_jacobian_dot(q, qd, L)
-    fd = (S.numeric_jacobian(q + eps * qd, L) - S.numeric_jacobian(q - eps * qd, L)) / (2 * eps)
-    np.testing.assert_allclose(Jd, fd, rtol=0, atol=1e-7 * max(np.abs(qd).max(), 1) * L.sum())
+    Jd_cd = (S.numeric_jacobian(q + eps * qd, L) - S.numeric_jacobian(q - eps * qd, L)) / (2 * eps)
+    np.testing.assert_allclose(Jd, Jd_cd, rtol=0, atol=1e-7 * max(np.abs(qd).max(), 1) * L.sum())

@@ -48,7 +48,7 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
     rp = generalized_coordinates(q, LEN, GEOM)
     rp_dot = motion_jacobian(q, LEN, GEOM) @ qd
     rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, A["traj"], GEOM[2])
-    fd = desired_force(t, A["traj"])
+    f_d = desired_force(t, A["traj"])
     return control_torque(
         q,
         qd,
@@ -59,7 +59,7 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
         rp_d,
         rp_d_dot,
         rp_d_ddot,
-        fd,
+        f_d,
         LEN,
         GEOM,
         _ctrl(mode, beta_hat),

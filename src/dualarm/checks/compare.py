@@ -68,8 +68,8 @@ def compare_with_threebody(
     for k in range(n):
         q, qd = states.q[k], states.qd[k]
         _, _, G = chain_dynamics(q, qd, beta, lengths, geom)
-        fd = desired_force(float(states.t[k]), sc.trajectory.vector)
-        tau[k] = G + constraint_jacobian(q, lengths, geom).T @ fd + noise * rng.normal(size=6)
+        f_d = desired_force(float(states.t[k]), sc.trajectory.vector)
+        tau[k] = G + constraint_jacobian(q, lengths, geom).T @ f_d + noise * rng.normal(size=6)
         qdd, f_chain[k] = constrained_accelerations(q, qd, tau[k], np.zeros(6), beta, lengths, geom)
         sol = threebody_solve(q, qd, tau[k], beta, lengths, geom)
         f_three[k] = sol.f
