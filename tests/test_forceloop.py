@@ -12,7 +12,7 @@ from dualarm.forceloop import force_loop, force_loop_along, measured_force_contr
 from dualarm.params import Uncertainty
 from dualarm.plant import manifold_state
 from dualarm.scenario import desired_force, desired_motion
-from dualarm.simulate import controller_arrays, plant_rates, scenario_arrays
+from dualarm.simulate import controller_data, plant_data, plant_rates, scenario_arrays
 from dualarm.vsc import control_torque
 
 SC = paper_scenario()
@@ -36,11 +36,9 @@ def _one_sample_map(sc, z, f_meas, t=0.0):
         desired_force(t, a["traj"]),
         a["lengths"],
         a["geom"],
-        controller_arrays(sc),
+        controller_data(sc),
     )
-    _, f, _ = plant_rates(
-        t, z, tau, a["beta"], a["lengths"], a["geom"], a["elbow"], a["dist"], a["traj"]
-    )
+    _, f, _ = plant_rates(t, z, tau, plant_data(sc))
     return f, q
 
 

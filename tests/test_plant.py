@@ -9,6 +9,7 @@ from dualarm import closed_chain as cc
 from dualarm import reduced as rd
 from dualarm.arm import arm_dynamics_kernel, arm_jacobian
 from dualarm.plant import (
+    MANIFOLD_OK,
     constrained_accelerations,
     kkt_system,
     manifold_state,
@@ -192,7 +193,7 @@ def test_reduced_state_derivative_reports_bad_states():
 
 
 # ------------------------------------------------------------------------------ bad input
-GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rpd=[0.0, 0.0], lengths=LENGTHS, geom=GEOM)
+GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rp_dot=[0.0, 0.0], lengths=LENGTHS, geom=GEOM)
 
 
 @pytest.mark.parametrize(
@@ -202,7 +203,7 @@ GOOD = dict(rp=[-0.5, tangent_angle(-0.5)], rpd=[0.0, 0.0], lengths=LENGTHS, geo
         (dict(rp=[np.nan, 0.0]), "rp"),
         (dict(rp=[0.7, 0.0]), "rp"),  # on the x axis: |x| >= d3
         (dict(rp=[-0.9, 0.0]), "rp"),
-        (dict(rpd=[0.0, np.inf]), "rpd"),
+        (dict(rp_dot=[0.0, np.inf]), "rp_dot"),
         (dict(lengths=np.ones(3)), "lengths"),
         (dict(lengths=-LENGTHS), "lengths"),
         (dict(geom=np.ones(4)), "geom"),
@@ -266,8 +267,9 @@ def test_plant_state_shares_the_kinematics_of_the_per_equation_functions(state, 
     signs = np.sign([q[1], q[4]])
     z = np.concatenate([rp, rpd])
     out = plant_state(z, f1, f2, f0, beta, LENGTHS, GEOM, signs)
-    q_, qd_, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, status = out
-    assert status == 0
+    assert out.status == MANIFOLD_OK
+    q_, qd_, K, b, Jq, Jq_inv, Jqd = out.q, out.qd, out.K, out.b, out.Jq, out.Jq_inv, out.Jqd
+    Jqd_qd, A, Ad = out.Jqd_qd, out.A, out.Ad
     np.testing.assert_allclose(q_, q, rtol=1e-13, atol=1e-13)
     np.testing.assert_allclose(qd_, qd, rtol=1e-13, atol=1e-13)
     close = dict(rtol=1e-12, atol=1e-12)

@@ -22,9 +22,8 @@ from dualarm.reduced import (
     transformation_jacobian_dot,
 )
 from dualarm.scenario import desired_force, desired_motion
-from dualarm.simulate import controller_arrays, scenario_arrays
+from dualarm.simulate import controller_data, scenario_arrays
 from dualarm.vsc import (
-    CONTROLLER_FIELDS,
     SAT,
     SGN,
     control_torque,
@@ -67,12 +66,9 @@ def _control(q, qd, f_meas, int_ef, t, mode, beta_hat=None):
 
 
 def _ctrl(mode, beta_hat=None):
-    """The controller tuple of the paper scenario, with another switching mode or beta_hat."""
-    ctrl = dict(zip(CONTROLLER_FIELDS, controller_arrays(paper_scenario()), strict=True))
-    ctrl["mode"] = mode
-    if beta_hat is not None:
-        ctrl["beta_hat"] = beta_hat
-    return tuple(ctrl[name] for name in CONTROLLER_FIELDS)
+    """The controller record of the paper scenario, with another switching mode or beta_hat."""
+    ctrl = controller_data(paper_scenario())._replace(mode=mode)
+    return ctrl if beta_hat is None else ctrl._replace(beta_hat=np.asarray(beta_hat, dtype=float))
 
 
 def test_switching_function_is_rdot_minus_rdot_eq():
@@ -221,7 +217,7 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
     """The closed loop feeds the controller the kinematics of the plant state at t_k (J_q,
     J_q^-1, Jdot_q, A_i, Adot_i); with them (33) gives the same torque as control_torque, which
     computes them itself from the measured (q, qd)."""
-    from dualarm.plant import plant_state
+    from dualarm.plant import MANIFOLD_OK, plant_state
     from dualarm.reduced import generalized_coordinates
 
     rng = np.random.default_rng(3)
@@ -230,13 +226,13 @@ def test_loop_controller_with_the_plant_state_kinematics_equals_control_torque(m
         z[1] = -np.arcsin(z[0] / GEOM[2]) + rng.uniform(-0.2, 0.2)
         f = rng.normal(size=(3, 3))
         st_ = plant_state(z, f[0], f[1], f[2], A["beta"], LEN, GEOM, A["elbow"])
-        q, qd, _, _, Jq, Jq_inv, Jqd, _, Ag, Adg, status = st_
-        assert status == 0
+        assert st_.status == MANIFOLD_OK
+        q, qd = st_.q, st_.qd
         f_meas, int_ef, t = rng.normal(size=4) * 5, rng.normal(size=4), rng.uniform(0, 8)
         tau, s = _control(q, qd, f_meas, int_ef, t, mode)
         rp = generalized_coordinates(q, LEN, GEOM)
         rpd, rpd_dot, rpd_ddot = desired_motion(t, A["traj"], GEOM[2])
-        kin = (Jq, Jq_inv, Jqd, Ag, Adg)
+        kin = (st_.Jq, st_.Jq_inv, st_.Jqd, st_.A, st_.Ad)
         tau2, s2 = control_torque(
             q, qd, rp, motion_jacobian(q, LEN, GEOM) @ qd, f_meas, int_ef, rpd, rpd_dot,
             rpd_ddot, desired_force(t, A["traj"]), LEN, GEOM, _ctrl(mode), kin,

@@ -8,7 +8,7 @@ The physics is the index-3 DAE (12) with Phi(q) = 0. At every state we solve the
     [D    0 ] [ f ] = [     -Ddot qd       ]                                   (12)-(14)
 
 which gives the accelerations and, as its multipliers, the physical forces
-f = [f_int; f_n] (DESIGN.md 1), see :func:`constrained_accelerations`.
+f = [f_int; f_n] (CONTRIBUTING.md, Conventions), see :func:`constrained_accelerations`.
 
 We do *not* integrate q, qd (6 + 6 states) with these accelerations: D qdd + Ddot qd = 0 only
 keeps Phi-ddot = 0, so round-off and integrator error make Phi(q) and D qd drift linearly and
@@ -26,6 +26,8 @@ on the manifold -- which is exactly what the paper assumes (the object starts on
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
@@ -61,17 +63,60 @@ __all__ = [
     "kkt_assemble",
     "kkt_solve",
     "plant_state",
+    "PlantState",
     "state_rates",
+    "MANIFOLD_OK",
+    "MANIFOLD_OFF_CIRCLE",
+    "MANIFOLD_ROBOT1_OUT_OF_REACH",
+    "MANIFOLD_ROBOT2_OUT_OF_REACH",
     "STATUS_MESSAGES",
 ]
 
-#: Meaning of the integer status returned by :func:`manifold_state_kernel`.
+#: Status codes of :func:`manifold_configuration` and the functions built on it.
+MANIFOLD_OK = 0
+MANIFOLD_OFF_CIRCLE = 1
+MANIFOLD_ROBOT1_OUT_OF_REACH = 2
+MANIFOLD_ROBOT2_OUT_OF_REACH = 3
+
+#: Meaning of each manifold status code, indexed by the code.
 STATUS_MESSAGES = (
     "ok",
     "rp[0] = x must satisfy |x| < d3 (the object must lie on the upper half of the circle)",
     "the object pose is out of reach of robot 1",
     "the object pose is out of reach of robot 2",
 )
+
+
+class PlantState(NamedTuple):
+    """The plant at one state, up to the torque (:func:`plant_state`).
+
+    Attributes
+    ----------
+    q, qd : ndarray (6,)
+        The joint state on the manifold.
+    K, b : ndarray (10, 10), (10,)
+        The KKT system of (12)-(14) at (q, qd) with the disturbance f~(q, t), without the torque.
+    Jq, Jq_inv, Jqd : ndarray (6, 6)
+        J_q (17), its closed-form inverse and Jdot_q; J_p is ``Jq[4:6]``, D is ``Jq[0:4]``.
+    Jqd_qd : ndarray (6,)
+        Jdot_q qd (its first four entries are the drift Ddot qd, the last two Jdot_p qd).
+    A, Ad : ndarray (2, 3, 3)
+        The grasp Jacobians A_i (5) and their rates.
+    status : int
+        A manifold status code (:data:`MANIFOLD_OK`, ...); the arrays are zeros otherwise.
+    """
+
+    q: np.ndarray
+    qd: np.ndarray
+    K: np.ndarray
+    b: np.ndarray
+    Jq: np.ndarray
+    Jq_inv: np.ndarray
+    Jqd: np.ndarray
+    Jqd_qd: np.ndarray
+    A: np.ndarray
+    Ad: np.ndarray
+    status: int
 
 
 @kernel
@@ -190,7 +235,7 @@ def manifold_configuration(rp, lengths, geom, elbow_signs):
     d3 = geom[2]
     x = rp[0]
     if not (abs(x) < d3):
-        return q, 1
+        return q, MANIFOLD_OFF_CIRCLE
     y = np.sqrt(d3 * d3 - x * x)
     xe = np.zeros(3)
     xe[0] = x + geom[0]
@@ -198,29 +243,29 @@ def manifold_configuration(rp, lengths, geom, elbow_signs):
     xe[2] = rp[1]
     q1, ok1 = inverse_kinematics_kernel(xe, lengths[0], elbow_signs[0])
     if not ok1:
-        return q, 2
+        return q, MANIFOLD_ROBOT1_OUT_OF_REACH
     xe[0] = geom[1] - x
     xe[2] = -rp[1]
     q2, ok2 = inverse_kinematics_kernel(xe, lengths[1], elbow_signs[1])
     if not ok2:
-        return q, 3
+        return q, MANIFOLD_ROBOT2_OUT_OF_REACH
     for j in range(3):
         q[j] = q1[j]
         q[3 + j] = q2[j]
-    return q, 0
+    return q, MANIFOLD_OK
 
 
 @kernel
-def manifold_rates(Jq_inv, rpd):
+def manifold_rates(Jq_inv, rp_dot):
     """qd = J_q^{-1} [0, 0, 0, 0, xdot, thetadot] (17): the joint rates on the manifold."""
     rd = np.zeros(6)
-    rd[4] = rpd[0]
-    rd[5] = rpd[1]
+    rd[4] = rp_dot[0]
+    rd[5] = rp_dot[1]
     return dot(Jq_inv, rd)
 
 
 @kernel
-def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
+def manifold_state_kernel(rp, rp_dot, lengths, geom, elbow_signs):
     """(q, qd) on the constraint manifold from r_p = [x, theta] and its rates (kernel).
 
     q by :func:`manifold_configuration` (inverse kinematics);
@@ -233,12 +278,12 @@ def manifold_state_kernel(rp, rpd, lengths, geom, elbow_signs):
         Index into :data:`STATUS_MESSAGES` (0 = ok); q, qd are zeros otherwise.
     """
     q, status = manifold_configuration(rp, lengths, geom, elbow_signs)
-    if status != 0:
+    if status != MANIFOLD_OK:
         return q, np.zeros(6), status
-    return q, manifold_rates(transformation_jacobian_inverse(q, lengths, geom), rpd), 0
+    return q, manifold_rates(transformation_jacobian_inverse(q, lengths, geom), rp_dot), MANIFOLD_OK
 
 
-def manifold_state(rp, rpd, lengths, geom, elbow="up"):
+def manifold_state(rp, rp_dot, lengths, geom, elbow="up"):
     """The full joint state on the constraint manifold from the object's (x, theta) and rates.
 
     Validated public entry point for :func:`manifold_state_kernel`.
@@ -247,7 +292,7 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
     ----------
     rp : array_like (2,)
         [x, theta] of the object [m, rad], |x| < d3 (object on the upper half circle).
-    rpd : array_like (2,)
+    rp_dot : array_like (2,)
         [xdot, thetadot] [m/s, rad/s].
     lengths : array_like (2, 3)
     geom : array_like (5,)
@@ -265,11 +310,11 @@ def manifold_state(rp, rpd, lengths, geom, elbow="up"):
         Bad shapes or values, |x| >= d3, or a hand pose out of reach (the message names rp).
     """
     rp = _validate.array(rp, "rp", (2,))
-    rpd = _validate.array(rpd, "rpd", (2,))
+    rp_dot = _validate.array(rp_dot, "rp_dot", (2,))
     lengths = _validate.lengths_array(lengths)
     geom = _validate.geometry_vector(geom)
     signs = _validate.elbow_signs(elbow, "elbow", 2)
-    q, qd, status = manifold_state_kernel(rp, rpd, lengths, geom, signs)
+    q, qd, status = manifold_state_kernel(rp, rp_dot, lengths, geom, signs)
     if status != 0:
         raise ValueError(f"rp = {rp.tolist()}: {STATUS_MESSAGES[status]} (d3 = {geom[2]})")
     return q, qd
@@ -285,27 +330,17 @@ def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
 
     Returns
     -------
-    q, qd : ndarray (6,)
-        The joint state on the manifold (:func:`manifold_state_kernel`).
-    K, b : ndarray (10, 10), (10,)
-        The KKT system of (12)-(14) at (q, qd) with the disturbance f~(q, t)
-        (:func:`kkt_system`).
-    Jq, Jq_inv, Jqd : ndarray (6, 6)
-        J_q (17), its closed-form inverse and Jdot_q; J_p is ``Jq[4:6]``, D is ``Jq[0:4]``.
-    Jqd_qd : ndarray (6,)
-        Jdot_q qd (its first four entries are the drift Ddot qd, the last two Jdot_p qd).
-    A, Ad : ndarray (2, 3, 3)
-        The grasp Jacobians A_i (5) and their rates.
-    status : int
-        As :func:`manifold_state_kernel` (0 = ok; the other outputs are zeros otherwise).
+    PlantState
+        The manifold state (:func:`manifold_state_kernel`), the KKT system (:func:`kkt_system`)
+        and the kinematics, named; its ``status`` is a manifold status code.
     """
     alpha = geom[3]
     q, status = manifold_configuration(z[0:2], lengths, geom, elbow_signs)
-    if status != 0:
+    if status != MANIFOLD_OK:
         z6 = np.zeros((6, 6))
         z3 = np.zeros((2, 3, 3))
-        return (q, np.zeros(6), np.zeros((10, 10)), np.zeros(10), z6, z6, z6, np.zeros(6),
-                z3, z3, status)  # fmt: skip
+        return PlantState(q, np.zeros(6), np.zeros((10, 10)), np.zeros(10), z6, z6, z6,
+                          np.zeros(6), z3, z3, status)  # fmt: skip
     A, P, Jc = grasp_kinematics(q, lengths, geom)
     Jq = transformation_jacobian_from_grasps(A, Jc, alpha)
     Jq_inv = transformation_jacobian_inverse_from_grasps(A, Jc, alpha)
@@ -316,7 +351,7 @@ def plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs):
     fdist = disturbance_torque_from_grasps(A, f1, f2, f0, alpha)
     M, C, G = chain_dynamics_from_grasps(q, qd, A, Ad, beta, lengths, geom)
     K, b = kkt_assemble(M, C, G, Jq[0:4], Jqd_qd[0:4], qd, fdist)
-    return q, qd, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, 0
+    return PlantState(q, qd, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, MANIFOLD_OK)
 
 
 @kernel
@@ -367,10 +402,8 @@ def reduced_state_derivative(z, tau, f1, f2, f0, beta, lengths, geom, elbow_sign
         0 if z is a valid manifold state, else an index into :data:`STATUS_MESSAGES`
         (then zdot, qdd and f are zeros).
     """
-    q, qd, K, b, Jq, _, _, Jqd_qd, _, _, status = plant_state(
-        z, f1, f2, f0, beta, lengths, geom, elbow_signs
-    )
-    if status != 0:
-        return np.zeros(4), q, qd, np.zeros(6), np.zeros(4), status
-    qdd, f = kkt_solve(K, b, tau)
-    return state_rates(z, qdd, Jq[4:6], Jqd_qd[4:6]), q, qd, qdd, f, 0
+    st = plant_state(z, f1, f2, f0, beta, lengths, geom, elbow_signs)
+    if st.status != MANIFOLD_OK:
+        return np.zeros(4), st.q, st.qd, np.zeros(6), np.zeros(4), st.status
+    qdd, f = kkt_solve(st.K, st.b, tau)
+    return state_rates(z, qdd, st.Jq[4:6], st.Jqd_qd[4:6]), st.q, st.qd, qdd, f, MANIFOLD_OK

@@ -13,6 +13,7 @@ import numpy as np
 
 from dualarm import _validate
 from dualarm._jit import kernel
+from dualarm.controllers import controller_code
 from dualarm.params import Disturbances, System, Uncertainty
 from dualarm.plant import manifold_state
 
@@ -244,6 +245,9 @@ class Scenario:
         A force or moment component beyond this (N, N m) stops the run as diverged.
     elbow : ("up" | "down", "up" | "down")
         Inverse-kinematics branch of robot 1 and robot 2 (up: q_i2 < 0 in the robot's own frame).
+    controller : str
+        The controller the loop runs, a key of :data:`dualarm.controllers.CONTROLLERS`:
+        ``"vsc"``, the law (24) of Theorem 1.
     """
 
     system: System = field(default_factory=System)
@@ -256,8 +260,10 @@ class Scenario:
     initial_error: tuple = (0.0, 0.0)
     force_limit: float = 1e4
     elbow: tuple = ("up", "up")
+    controller: str = "vsc"
 
     def __post_init__(self) -> None:
+        controller_code(self.controller)
         _scalar("Ts", self.Ts)
         if (
             isinstance(self.substeps, bool)

@@ -1,6 +1,7 @@
 """The sampled-data closed loop of Section IV: :func:`simulate` returns a :class:`SimResult`.
 
-How the loop is realised (the paper leaves it open, see DESIGN §3 and the ledger chapter):
+How the loop is realised (the paper leaves it open; CONTRIBUTING.md, Conventions, and the ledger
+chapter of the book give the reasons):
 
 * Zero-order hold at the control period ``Ts``. At each sampling instant t_k the controller
   reads the state (q, q') and the force f(t_k-) measured by the sensor, i.e. the force the plant
@@ -12,53 +13,144 @@ How the loop is realised (the paper leaves it open, see DESIGN §3 and the ledge
   and the force f (:func:`dualarm.plant.constrained_accelerations`).
 * The integral of e_f = f - f_d in s_f (22) is integrated together with the plant (an analog
   integrator on the force signal), so it is exact up to the RK4 error.
-* A run stops early, with ``success`` False and a message naming the time and the cause, when the
-  state becomes non-finite, a force exceeds ``scenario.force_limit``, the object leaves the
-  circle (|x| >= d3), an arm cannot reach its grasp, or J_q becomes singular.
+* A run stops early, with ``success`` False and a message naming the time and the cause
+  (:data:`STOP_REASONS`), when the state becomes non-finite, a force exceeds
+  ``scenario.force_limit``, the object leaves the circle (|x| >= d3), an arm cannot reach its
+  grasp, or J_q becomes singular.
 
-Speed (issue 6): the whole loop is one compiled kernel (:func:`_closed_loop`, numba) calling the
-per-equation functions of the model. Each plant evaluation computes every arm's grasp kinematics
-once (:func:`dualarm.closed_chain.grasp_kinematics`) and builds J_q, J_q^{-1}, Jdot_q, M, C, G
-and f~ from it; at each t_k that plant state (:func:`sample_state`) also serves the controller
-(whose kinematics are the same numbers: the kinematics is known exactly), the measured force and
-the first RK4 stage. In numba every small temporary array costs an allocation and a few atomic
-reference-count updates, which cost more than the arithmetic of a 3 x 3 product; the hot
-builders are therefore written out entry by entry. :func:`simulate_batch` runs many scenarios in
-one compiled call, spread over the cores (``prange``); each run is the same kernel on its own
-inputs, so it equals the single run. ``benchmarks/`` times both.
+The whole loop is one compiled kernel (:func:`closed_loop`, numba) calling the per-equation
+functions of the model. Its data are named: the plant's inputs travel as one :class:`PlantData`,
+the controller's as one :class:`dualarm.vsc.ControllerData`, the plant at a state as one
+:class:`dualarm.plant.PlantState`, and each output row follows :data:`ROW_LAYOUT`. Each plant
+evaluation computes every arm's grasp kinematics once
+(:func:`dualarm.closed_chain.grasp_kinematics`); at each t_k that plant state also serves the
+controller (the kinematics is known exactly, so the controller's and the plant's are the same
+numbers), the measured force and the first RK4 stage. In numba every small temporary array
+costs an allocation and reference counting, which cost more than the arithmetic of a 3 x 3
+product; the hot builders are therefore written out entry by entry. :func:`simulate_batch` runs
+many scenarios in one compiled call, spread over the cores (``prange``); each run is the same
+kernel on its own inputs, so it equals the single run. ``benchmarks/`` times both.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from dualarm import _validate
-from dualarm._jit import kernel, parallel_kernel, prange
+from dualarm._jit import kernel, parallel_kernel, prange, run_of
 from dualarm.closed_chain import constraints
-from dualarm.plant import kkt_solve, plant_state, state_rates
+from dualarm.controllers import controller_code, controller_torque
+from dualarm.plant import MANIFOLD_OFF_CIRCLE, MANIFOLD_OK, kkt_solve, plant_state, state_rates
 from dualarm.scenario import Scenario, desired_force, desired_motion
-from dualarm.vsc import CONTROLLER_FIELDS, SAT, SGN, control_torque
+from dualarm.vsc import SAT, SGN, ControllerData
 
 __all__ = [
     "SimResult",
     "simulate",
     "simulate_batch",
+    "PlantData",
+    "plant_data",
+    "controller_data",
     "scenario_arrays",
-    "controller_arrays",
+    "ROW_LAYOUT",
+    "ROW_WIDTH",
     "STOP_REASONS",
 ]
 
-#: status code -> cause, as reported in :attr:`SimResult.message`
+#: Stop codes of the loop (:attr:`SimResult.status`).
+STOP_COMPLETED = 0
+STOP_NONFINITE = 1
+STOP_FORCE_LIMIT = 2
+STOP_LEFT_CIRCLE = 3
+STOP_OUT_OF_REACH = 4
+STOP_SINGULAR = 5
+
+#: Stop code -> cause, as reported in :attr:`SimResult.message`.
 STOP_REASONS = {
-    0: "completed",
-    1: "the state or the force became non-finite",
-    2: "a force component exceeded force_limit (the force loop diverged)",
-    3: "the object left the circle (|x| reached d3)",
-    4: "an arm can no longer reach its grasp point (inverse kinematics failed)",
-    5: "J_q became singular (1-norm condition number above 1e8)",
+    STOP_COMPLETED: "completed",
+    STOP_NONFINITE: "the state or the force became non-finite",
+    STOP_FORCE_LIMIT: "a force component exceeded force_limit (the force loop diverged)",
+    STOP_LEFT_CIRCLE: "the object left the circle (|x| reached d3)",
+    STOP_OUT_OF_REACH: "an arm can no longer reach its grasp point (inverse kinematics failed)",
+    STOP_SINGULAR: "J_q became singular (1-norm condition number above 1e8)",
 }
+
+#: 1-norm condition number of J_q above which the loop stops (:data:`STOP_SINGULAR`).
+JQ_CONDITION_LIMIT = 1e8
+
+#: The loop's output row, in order: (field of :class:`SimResult`, number of columns). The
+#: writer (:func:`_closed_loop`) and the reader (:func:`_result`) both use it.
+ROW_LAYOUT = (
+    ("t", 1),
+    ("q", 6),
+    ("qd", 6),
+    ("p", 3),
+    ("p_des", 3),
+    ("f", 4),
+    ("f_des", 4),
+    ("s", 6),
+    ("tau", 6),
+    ("int_ef", 4),
+    ("constraint_residual", 1),
+)
+
+
+def _column_starts(layout) -> dict:
+    starts, col = {}, 0
+    for name, width in layout:
+        starts[name] = col
+        col += width
+    return starts
+
+
+_START = _column_starts(ROW_LAYOUT)
+#: First column of each field in a row (module constants, so that the compiled loop sees them).
+COL_T = _START["t"]
+COL_Q = _START["q"]
+COL_QD = _START["qd"]
+COL_P = _START["p"]
+COL_P_DES = _START["p_des"]
+COL_F = _START["f"]
+COL_F_DES = _START["f_des"]
+COL_S = _START["s"]
+COL_TAU = _START["tau"]
+COL_INT_EF = _START["int_ef"]
+COL_RESIDUAL = _START["constraint_residual"]
+#: Width of a row of the loop's output buffer.
+ROW_WIDTH = sum(width for _, width in ROW_LAYOUT)
+
+
+class PlantData(NamedTuple):
+    """The true plant and the task, as the compiled loop takes them (:func:`plant_data`).
+
+    Attributes
+    ----------
+    substeps : int
+        RK4 steps per control period.
+    beta : ndarray (14,)
+        True parameters [beta_0; beta_1; beta_2] (Property 6).
+    lengths : ndarray (2, 3)
+        Link lengths of robot 1 and robot 2, m.
+    geom : ndarray (5,)
+        [d1, d2, d3, alpha, g] (:attr:`dualarm.params.System.geom`).
+    elbow : ndarray (2,)
+        Sign of q_i2 of each robot's inverse-kinematics branch.
+    dist : ndarray (16,)
+        The disturbances of Section IV packed as :func:`disturbance_forces` reads them.
+    traj : ndarray
+        The desired trajectory (38) (:attr:`dualarm.scenario.DesiredTrajectory.vector`).
+    """
+
+    substeps: int
+    beta: np.ndarray
+    lengths: np.ndarray
+    geom: np.ndarray
+    elbow: np.ndarray
+    dist: np.ndarray
+    traj: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -89,7 +181,7 @@ class SimResult:
     message : str
         "completed", or when and why the run stopped.
     status : int
-        Key of :data:`STOP_REASONS`.
+        A stop code, key of :data:`STOP_REASONS` (:data:`STOP_COMPLETED` = 0 when completed).
     scenario : Scenario
         The inputs.
     """
@@ -169,48 +261,28 @@ def all_finite(a: np.ndarray) -> bool:
 
 
 @kernel
-def sample_state(
-    t: float,
-    z: np.ndarray,
-    beta: np.ndarray,
-    lengths: np.ndarray,
-    geom: np.ndarray,
-    elbow: np.ndarray,
-    dist: np.ndarray,
-):
+def sample_state(t: float, z: np.ndarray, plant: PlantData):
     """The plant at (t, z) up to the torque: :func:`dualarm.plant.plant_state` with the
-    disturbances of Section IV at time t. Returns its tuple (q, qd, K, b, Jq, Jq_inv, Jqd,
-    Jqd_qd, A, Ad, status)."""
-    f1, f2, f0 = disturbance_forces(t, dist)
-    return plant_state(z[0:4], f1, f2, f0, beta, lengths, geom, elbow)
+    disturbances of Section IV at time t, a :class:`dualarm.plant.PlantState`."""
+    f1, f2, f0 = disturbance_forces(t, plant.dist)
+    return plant_state(z[0:4], f1, f2, f0, plant.beta, plant.lengths, plant.geom, plant.elbow)
 
 
 @kernel
 def sample_rates(t: float, z: np.ndarray, tau: np.ndarray, state, traj: np.ndarray):
     """dz and f at the state of :func:`sample_state` under ``tau``, as :func:`plant_rates`."""
-    _, _, K, b, Jq, _, _, Jqd_qd, _, _, _ = state
-    qdd, f = kkt_solve(K, b, tau)
-    zr = state_rates(z, qdd, Jq[4:6], Jqd_qd[4:6])  # J_p and Jdot_p qd
-    fd = desired_force(t, traj)
+    qdd, f = kkt_solve(state.K, state.b, tau)
+    zr = state_rates(z, qdd, state.Jq[4:6], state.Jqd_qd[4:6])  # J_p and Jdot_p qd
+    f_d = desired_force(t, traj)
     dz = np.empty(8)
     for i in range(4):
         dz[i] = zr[i]
-        dz[4 + i] = f[i] - fd[i]
+        dz[4 + i] = f[i] - f_d[i]
     return dz, f
 
 
 @kernel
-def plant_rates(
-    t: float,
-    z: np.ndarray,
-    tau: np.ndarray,
-    beta: np.ndarray,
-    lengths: np.ndarray,
-    geom: np.ndarray,
-    elbow: np.ndarray,
-    dist: np.ndarray,
-    traj: np.ndarray,
-):
+def plant_rates(t: float, z: np.ndarray, tau: np.ndarray, plant: PlantData):
     """Time derivative of the plant state z = [x, theta, x', theta', int e_f (4)].
 
     The first four rates come from the constrained dynamics (12) solved on the manifold
@@ -223,40 +295,29 @@ def plant_rates(
     f : ndarray (4,)
         The constraint force at this state under torque ``tau``.
     status : int
-        0, or the manifold status of :data:`dualarm.plant.STATUS_MESSAGES`.
+        A manifold status code (:data:`dualarm.plant.MANIFOLD_OK`, ...).
     """
-    state = sample_state(t, z, beta, lengths, geom, elbow, dist)
-    status = state[-1]
-    if status != 0:
-        return np.zeros(8), np.zeros(4), status
-    dz, f = sample_rates(t, z, tau, state, traj)
-    return dz, f, 0
+    state = sample_state(t, z, plant)
+    if state.status != MANIFOLD_OK:
+        return np.zeros(8), np.zeros(4), state.status
+    dz, f = sample_rates(t, z, tau, state, plant.traj)
+    return dz, f, MANIFOLD_OK
 
 
 @kernel
 def _rk4_interval(
-    t: float,
-    z: np.ndarray,
-    k1: np.ndarray,
-    tau: np.ndarray,
-    Ts: float,
-    substeps: int,
-    beta: np.ndarray,
-    lengths: np.ndarray,
-    geom: np.ndarray,
-    elbow: np.ndarray,
-    dist: np.ndarray,
-    traj: np.ndarray,
+    t: float, z: np.ndarray, k1: np.ndarray, tau: np.ndarray, Ts: float, plant: PlantData
 ):
     """Classical RK4 over one hold interval [t, t + Ts] with the torque held (zero-order hold).
 
-    ``k1`` is the rate at (t, z), which the loop already has (:func:`sample_rates`).
+    ``k1`` is the rate at (t, z), which the loop already has (:func:`sample_rates`). Returns the
+    state at t + Ts and a manifold status code.
     """
-    h = Ts / substeps
+    h = Ts / plant.substeps
     ks = np.empty((4, z.shape[0]))  # the stage rates k1 .. k4
-    for j in range(substeps):
+    for j in range(plant.substeps):
         tj = t + j * h
-        status = 0
+        status = MANIFOLD_OK
         for i in range(4):
             if i == 0 and j == 0:
                 ks[0] = k1
@@ -265,13 +326,19 @@ def _rk4_interval(
             # that the compiled plant is inlined once
             c = 0.0 if i == 0 else (0.5 if i < 3 else 1.0)
             zs = z if i == 0 else z + c * h * ks[i - 1]
-            ki, _, st = plant_rates(tj + c * h, zs, tau, beta, lengths, geom, elbow, dist, traj)
+            ki, _, st = plant_rates(tj + c * h, zs, tau, plant)
             ks[i] = ki
             status = max(status, st)
-        if status != 0:
+        if status != MANIFOLD_OK:
             return z, status
         z = z + (h / 6.0) * (ks[0] + 2.0 * ks[1] + 2.0 * ks[2] + ks[3])
-    return z, 0
+    return z, MANIFOLD_OK
+
+
+@kernel
+def _manifold_stop(status: int) -> int:
+    """The loop's stop code for a manifold status code other than OK."""
+    return STOP_LEFT_CIRCLE if status == MANIFOLD_OFF_CIRCLE else STOP_OUT_OF_REACH
 
 
 @kernel(inline=False)
@@ -279,101 +346,103 @@ def _closed_loop(
     z0: np.ndarray,
     n: int,
     Ts: float,
-    substeps: int,
-    beta: np.ndarray,
-    lengths: np.ndarray,
-    geom: np.ndarray,
-    elbow: np.ndarray,
-    dist: np.ndarray,
-    traj: np.ndarray,
-    ctrl: tuple,
+    plant: PlantData,
+    ctrl: ControllerData,
     force_limit: float,
     out: np.ndarray,
 ):
     """Run the sampled-data loop for n samples; write row k of ``out`` at t_k.
 
-    Row layout of ``out`` (width :data:`ROW_WIDTH` = 44): t, q (6), qd (6), p (3), p_des (3),
-    f (4), f_des (4), s (6), tau (6), int_ef (4), ||Phi|| (1). Returns (number of rows written,
-    status).
+    Row layout of ``out``: :data:`ROW_LAYOUT` (width :data:`ROW_WIDTH`), with the first column
+    of each field in the ``COL_*`` constants. Returns (number of rows written, stop code).
 
     At each t_k the plant is set up once (:func:`sample_state`: manifold state, KKT system) and
     used three times: for the force measured at t_k (under the previous torque), for the
     controller's (q, q') and kinematics, and for the first RK4 stage (under the new torque).
     """
-    d3 = geom[2]
+    traj = plant.traj
+    d3 = plant.geom[2]
     z = z0.copy()
     f_meas = desired_force(0.0, traj)
     tau = np.zeros(6)
     t_end = 0.0  # the instant the previous hold interval ended (t_{k-1} + Ts)
     for k in range(n):
         t = k * Ts
-        state = sample_state(t_end, z, beta, lengths, geom, elbow, dist)
-        q, qd, _, _, Jq, Jq_inv, Jqd, _, A, Ad, st = state
-        if st != 0:
-            return k, 3 if st == 1 else 4
+        state = sample_state(t_end, z, plant)
+        if state.status != MANIFOLD_OK:
+            return k, _manifold_stop(state.status)
         if k > 0:  # the force the sensor reads at t_k: the plant's under the previous torque
             _, f_meas = sample_rates(t_end, z, tau, state, traj)
             if not all_finite(f_meas):
-                return k, 1
+                return k, STOP_NONFINITE
             if max(abs(f_meas[0]), abs(f_meas[1]), abs(f_meas[2]), abs(f_meas[3])) > force_limit:
-                return k, 2
-        if jq_condition(Jq, Jq_inv) > 1e8:
-            return k, 5
-        rpd, rpd_dot, rpd_ddot = desired_motion(t, traj, d3)
-        fd = desired_force(t, traj)
-        kin = (Jq, Jq_inv, Jqd, A, Ad)  # the controller's kinematics: the plant state's
+                return k, STOP_FORCE_LIMIT
+        if jq_condition(state.Jq, state.Jq_inv) > JQ_CONDITION_LIMIT:
+            return k, STOP_SINGULAR
+        rp_d, rp_d_dot, rp_d_ddot = desired_motion(t, traj, d3)
+        f_d = desired_force(t, traj)
+        # the controller's kinematics: the plant state's
+        kin = (state.Jq, state.Jq_inv, state.Jqd, state.A, state.Ad)
         rp, rp_dot, int_ef = z[0:2], z[2:4], z[4:8]
-        tau, s = control_torque(
-            q, qd, rp, rp_dot, f_meas, int_ef, rpd, rpd_dot, rpd_ddot, fd, lengths, geom, ctrl, kin
-        )
+        q, qd = state.q, state.qd
+        tau, s = controller_torque(
+            q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, plant.lengths,
+            plant.geom, ctrl, kin,
+        )  # fmt: skip
         # row k of out, entry by entry: a view out[k] would update the reference count of the
         # whole buffer, which in a batch the threads share
-        out[k, 0] = t
+        out[k, COL_T] = t
         for j in range(6):
-            out[k, 1 + j] = q[j]
-            out[k, 7 + j] = qd[j]
-            out[k, 27 + j] = s[j]
-            out[k, 33 + j] = tau[j]
-        out[k, 13] = z[0]
-        out[k, 14] = np.sqrt(max(d3 * d3 - z[0] * z[0], 0.0))
-        out[k, 15] = z[1]
-        out[k, 16] = rpd[0]
-        out[k, 17] = np.sqrt(d3 * d3 - rpd[0] * rpd[0])
-        out[k, 18] = rpd[1]
+            out[k, COL_Q + j] = q[j]
+            out[k, COL_QD + j] = qd[j]
+            out[k, COL_S + j] = s[j]
+            out[k, COL_TAU + j] = tau[j]
+        out[k, COL_P] = z[0]
+        out[k, COL_P + 1] = np.sqrt(max(d3 * d3 - z[0] * z[0], 0.0))
+        out[k, COL_P + 2] = z[1]
+        out[k, COL_P_DES] = rp_d[0]
+        out[k, COL_P_DES + 1] = np.sqrt(d3 * d3 - rp_d[0] * rp_d[0])
+        out[k, COL_P_DES + 2] = rp_d[1]
         for j in range(4):
-            out[k, 19 + j] = f_meas[j]
-            out[k, 23 + j] = fd[j]
-            out[k, 39 + j] = z[4 + j]
-        phi = constraints(q, lengths, geom)
-        out[k, 43] = np.sqrt(phi[0] ** 2 + phi[1] ** 2 + phi[2] ** 2 + phi[3] ** 2)
+            out[k, COL_F + j] = f_meas[j]
+            out[k, COL_F_DES + j] = f_d[j]
+            out[k, COL_INT_EF + j] = z[4 + j]
+        phi = constraints(q, plant.lengths, plant.geom)
+        out[k, COL_RESIDUAL] = np.sqrt(phi[0] ** 2 + phi[1] ** 2 + phi[2] ** 2 + phi[3] ** 2)
         for j in range(ROW_WIDTH):
             if not np.isfinite(out[k, j]):
-                return k + 1, 1
+                return k + 1, STOP_NONFINITE
         if k == n - 1:
             break
         k1, _ = sample_rates(t, z, tau, state, traj)
-        z, st = _rk4_interval(t, z, k1, tau, Ts, substeps, beta, lengths, geom, elbow, dist, traj)
-        if st != 0:
-            return k + 1, 3 if st == 1 else 4
+        z, st = _rk4_interval(t, z, k1, tau, Ts, plant)
+        if st != MANIFOLD_OK:
+            return k + 1, _manifold_stop(st)
         if not all_finite(z):
-            return k + 1, 1
+            return k + 1, STOP_NONFINITE
         if abs(z[0]) >= d3:
-            return k + 1, 3
+            return k + 1, STOP_LEFT_CIRCLE
         t_end = t + Ts
-    return n, 0
+    return n, STOP_COMPLETED
 
 
 def scenario_arrays(scenario: Scenario) -> dict:
-    """The plain arrays the kernels take, built from a :class:`Scenario`."""
-    sys, unc, dist, g = scenario.system, scenario.uncertainty, scenario.disturbances, scenario.gains
+    """The plain arrays the kernels take, built from a :class:`Scenario`, by name."""
+    system, unc, dist, gains = (
+        scenario.system,
+        scenario.uncertainty,
+        scenario.disturbances,
+        scenario.gains,
+    )
     return dict(
-        beta=sys.beta,
+        substeps=int(scenario.substeps),
+        beta=system.beta,
         beta_hat=unc.beta_hat,
         delta_beta=unc.delta_beta,
         df_arm=np.asarray(unc.delta_f_arm, dtype=float),
         df_obj=np.asarray(unc.delta_f_object, dtype=float),
-        lengths=np.ascontiguousarray(sys.lengths, dtype=float),
-        geom=sys.geom,
+        lengths=np.ascontiguousarray(system.lengths, dtype=float),
+        geom=system.geom,
         elbow=_validate.elbow_signs(scenario.elbow, "elbow", 2),
         dist=np.concatenate(
             [
@@ -386,73 +455,54 @@ def scenario_arrays(scenario: Scenario) -> dict:
             ]
         ).astype(float),
         traj=scenario.trajectory.vector,
-        R=np.ascontiguousarray(g.R_matrix),
-        eps=float(g.eps),
-        Delta=g.Delta_vector,
-        Kf=g.Kf_vector,
-        Kp=g.Kp_vector,
-        mode=SAT if g.switching == "sat" else SGN,
+        code=controller_code(scenario.controller),
+        R=np.ascontiguousarray(gains.R_matrix),
+        eps=float(gains.eps),
+        Delta=gains.Delta_vector,
+        Kf=gains.Kf_vector,
+        Kp=gains.Kp_vector,
+        mode=SAT if gains.switching == "sat" else SGN,
     )
 
 
-def controller_arrays(scenario: Scenario) -> tuple:
-    """The controller tuple ``ctrl`` of :func:`dualarm.vsc.control_torque` for a scenario: its
-    :data:`dualarm.vsc.CONTROLLER_FIELDS` from :func:`scenario_arrays`, in that order."""
+def plant_data(scenario: Scenario) -> PlantData:
+    """The :class:`PlantData` of a scenario: the true plant and the task."""
     a = scenario_arrays(scenario)
-    return tuple(a[name] for name in CONTROLLER_FIELDS)
+    return PlantData(*(a[name] for name in PlantData._fields))
+
+
+def controller_data(scenario: Scenario) -> ControllerData:
+    """The :class:`dualarm.vsc.ControllerData` of a scenario: what its controller knows."""
+    a = scenario_arrays(scenario)
+    return ControllerData(*(a[name] for name in ControllerData._fields))
 
 
 def initial_plant_state(scenario: Scenario) -> np.ndarray:
     """z(0) = [x(0), theta(0), 0, 0, 0, 0, 0, 0]: the object at rest at r_pd(0) + initial_error."""
     a = scenario_arrays(scenario)
-    rpd, _, _ = desired_motion(0.0, a["traj"], float(a["geom"][2]))
+    rp_d, _, _ = desired_motion(0.0, a["traj"], float(a["geom"][2]))
     z0 = np.zeros(8)
-    z0[0:2] = rpd + np.asarray(scenario.initial_error, dtype=float)
+    z0[0:2] = rp_d + np.asarray(scenario.initial_error, dtype=float)
     return z0
-
-
-#: Width of a row of the kernels' output buffer (see :func:`_closed_loop`).
-ROW_WIDTH = 44
-
-#: Per-run plant arguments of :func:`_closed_loop` after (z0, n, Ts); then come the controller
-#: tuple (:data:`dualarm.vsc.CONTROLLER_FIELDS`), force_limit and the output buffer.
-_PLANT_FIELDS = ("substeps", "beta", "lengths", "geom", "elbow", "dist", "traj")
-
-
-def _run_arguments(scenario: Scenario) -> dict:
-    a = scenario_arrays(scenario)
-    a["substeps"] = int(scenario.substeps)
-    a["force_limit"] = float(scenario.force_limit)
-    a["z0"] = initial_plant_state(scenario)
-    return a
 
 
 def _result(out: np.ndarray, rows: int, status: int, n: int, scenario: Scenario, copy: bool):
     out = out[:rows]
     Ts = scenario.Ts
-    if status == 0:
-        message = "completed"
+    if status == STOP_COMPLETED:
+        message = STOP_REASONS[STOP_COMPLETED]
     else:
         t_stop = rows * Ts if rows < n else (n - 1) * Ts
         message = f"stopped at t = {t_stop:.4f} s: {STOP_REASONS[status]}"
 
-    def col(a, b):
-        block = out[:, a:b] if b - a > 1 else out[:, a]
-        return block.copy() if copy else block
-
+    columns = {}
+    for name, width in ROW_LAYOUT:
+        a = _START[name]
+        block = out[:, a : a + width] if width > 1 else out[:, a]
+        columns[name] = block.copy() if copy else block
     return SimResult(
-        t=col(0, 1),
-        q=col(1, 7),
-        qd=col(7, 13),
-        p=col(13, 16),
-        p_des=col(16, 19),
-        f=col(19, 23),
-        f_des=col(23, 27),
-        s=col(27, 33),
-        tau=col(33, 39),
-        int_ef=col(39, 43),
-        constraint_residual=col(43, 44),
-        success=status == 0,
+        **columns,
+        success=status == STOP_COMPLETED,
         message=message,
         status=int(status),
         scenario=scenario,
@@ -483,70 +533,49 @@ def simulate(scenario: Scenario, t_final: float) -> SimResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
     t_final, n = _samples(t_final, scenario.Ts)
-    a = _run_arguments(scenario)
     out = np.empty((n, ROW_WIDTH))  # rows past the last one written are never returned
-    plant = (a[name] for name in _PLANT_FIELDS)
-    ctrl = tuple(a[name] for name in CONTROLLER_FIELDS)
-    rows, status = _closed_loop(a["z0"], n, scenario.Ts, *plant, ctrl, a["force_limit"], out)
+    rows, status = _closed_loop(
+        initial_plant_state(scenario),
+        n,
+        scenario.Ts,
+        plant_data(scenario),
+        controller_data(scenario),
+        float(scenario.force_limit),
+        out,
+    )
     return _result(out, rows, status, n, scenario, copy=True)
 
 
 @parallel_kernel
-def _closed_loop_batch(
-    z0,
-    n,
-    Ts,
-    substeps,
-    beta,
-    lengths,
-    geom,
-    elbow,
-    dist,
-    traj,
-    ctrl,
-    force_limit,
-    out,
-    rows,
-    status,
-):
+def _closed_loop_batch(z0, n, Ts, plant, ctrl, force_limit, out, rows, status):
     """:func:`_closed_loop` for every run b of a batch (leading axis), in parallel (prange).
 
-    Each run is exactly the single-run kernel on its own inputs, so a batch reproduces the single
-    runs bit for bit; the runs are spread over the cores by numba's threading layer. Each run
-    works on private copies of its inputs, and :func:`_closed_loop` writes its rows of the shared
-    output entry by entry: views into the shared batch arrays would share one reference count
-    between the threads, and the atomic updates of a count that two cores keep taking from each
-    other serialise the runs (the one view ``out[b]`` per run costs two such updates in all).
+    ``plant`` and ``ctrl`` are a :class:`PlantData` and a :class:`dualarm.vsc.ControllerData`
+    whose every field carries the runs along its leading axis; :func:`dualarm._jit.run_of` takes
+    run b's record from them, field by field. Each run is exactly the single-run kernel on its
+    own inputs, so a batch reproduces the single runs bit for bit; the runs are spread over the
+    cores by numba's threading layer. Each run works on private copies of its inputs, and
+    :func:`_closed_loop` writes its rows of the shared output entry by entry: views into the
+    shared batch arrays would share one reference count between the threads, and atomic updates
+    of a count that two cores keep taking from each other serialise the runs.
     """
     for b in prange(z0.shape[0]):
         r, st = _closed_loop(
-            z0[b].copy(),
-            n,
-            Ts,
-            substeps[b],
-            beta[b].copy(),
-            lengths[b].copy(),
-            geom[b].copy(),
-            elbow[b].copy(),
-            dist[b].copy(),
-            traj[b].copy(),
-            (  # run b's controller tuple, CONTROLLER_FIELDS
-                ctrl[0][b].copy(),
-                ctrl[1][b].copy(),
-                ctrl[2][b].copy(),
-                ctrl[3][b].copy(),
-                ctrl[4][b].copy(),
-                ctrl[5][b],
-                ctrl[6][b].copy(),
-                ctrl[7][b].copy(),
-                ctrl[8][b].copy(),
-                ctrl[9][b],
-            ),
-            force_limit[b],
-            out[b],
+            z0[b].copy(), n, Ts, run_of(plant, b), run_of(ctrl, b), force_limit[b], out[b]
         )
         rows[b] = r
         status[b] = st
+
+
+def _stack(records):
+    """One record of the same type whose fields stack the records' fields along a new first
+    axis (integer fields as int64, the others as float64, C-contiguous)."""
+    fields = []
+    for values in zip(*records, strict=True):
+        a = np.asarray(values)
+        dtype = np.int64 if np.issubdtype(a.dtype, np.integer) else np.float64
+        fields.append(np.ascontiguousarray(a, dtype=dtype))
+    return type(records[0])(*fields)
 
 
 def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
@@ -598,22 +627,17 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
                 f"differs from scenarios[0].Ts = {Ts}"
             )
     t_final, n = _samples(t_final, Ts)
-    args = [_run_arguments(sc) for sc in scenarios]
-    stacked = {
-        name: np.ascontiguousarray(np.stack([np.asarray(a[name]) for a in args]))
-        for name in ("z0", *_PLANT_FIELDS, *CONTROLLER_FIELDS, "force_limit")
-    }
-    stacked["substeps"] = stacked["substeps"].astype(np.int64)
-    stacked["mode"] = stacked["mode"].astype(np.int64)
+    plant = _stack([plant_data(sc) for sc in scenarios])
+    ctrl = _stack([controller_data(sc) for sc in scenarios])
+    z0 = np.stack([initial_plant_state(sc) for sc in scenarios])
+    force_limit = np.array([float(sc.force_limit) for sc in scenarios])
     nb = len(scenarios)
-    out = np.empty((nb, n, ROW_WIDTH))  # (np.empty: huge pages, no zeroing page faults)
+    # np.empty, not zeros: only the rows the loop writes are returned, and zeroing a buffer of
+    # this size costs more page faults than a short run
+    out = np.empty((nb, n, ROW_WIDTH))
     rows = np.zeros(nb, dtype=np.int64)
     status = np.zeros(nb, dtype=np.int64)
-    plant = (stacked[name] for name in _PLANT_FIELDS)
-    ctrl = tuple(stacked[name] for name in CONTROLLER_FIELDS)
-    _closed_loop_batch(
-        stacked["z0"], n, Ts, *plant, ctrl, stacked["force_limit"], out, rows, status
-    )
+    _closed_loop_batch(z0, n, Ts, plant, ctrl, force_limit, out, rows, status)
     return [
         _result(out[b], int(rows[b]), int(status[b]), n, sc, copy=False)
         for b, sc in enumerate(scenarios)

@@ -1,11 +1,14 @@
 """The variable structure controller of Theorem 1: Eqs. (22)-(25) and its joint-space form (33).
 
-Ordering (DESIGN §1): s = [s_f (f_int,x, f_int,y, m_int,z, f_n); s_p (x, theta)], r = [r_f; r_p].
+Ordering (CONTRIBUTING.md, Conventions): s = [s_f (f_int,x, f_int,y, m_int,z, f_n); s_p (x, theta)],
+r = [r_f; r_p].
 Every function here is a model kernel (compiled with numba when available, see
 :mod:`dualarm._jit`); :func:`control_torque` puts them together in the order of the paper.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
@@ -17,6 +20,7 @@ from dualarm.reduced import joint_kinematics, reduced_regressor_from_grasps
 __all__ = [
     "SAT",
     "SGN",
+    "ControllerData",
     "CONTROLLER_FIELDS",
     "switching_function",
     "equivalent_velocities",
@@ -30,19 +34,50 @@ __all__ = [
 SAT = 0  #: boundary-layer switching sat(s_i / Delta_i)
 SGN = 1  #: ideal switching sgn(s_i)
 
-#: The entries of the controller tuple ``ctrl`` of :func:`control_torque`, in order.
-CONTROLLER_FIELDS = (
-    "beta_hat",
-    "delta_beta",
-    "df_arm",
-    "df_obj",
-    "R",
-    "eps",
-    "Delta",
-    "Kf",
-    "Kp",
-    "mode",
-)
+
+class ControllerData(NamedTuple):
+    """What a controller of the sampled loop knows, and its gains (the ``ctrl`` of the loop).
+
+    :func:`dualarm.simulate.controller_data` builds it from a scenario. Every controller of
+    :mod:`dualarm.controllers` receives the same record and reads the fields it needs.
+
+    Attributes
+    ----------
+    code : int
+        Which controller runs (:data:`dualarm.controllers.CONTROLLERS`).
+    beta_hat, delta_beta : ndarray (14,)
+        The estimate of beta and the bound of its error, (7).
+    df_arm, df_obj : ndarray (3,)
+        Bounds of the disturbances f~_i (robots) and f~_0 (object), (7).
+    R : ndarray (6, 6)
+        Reaching gain of (24).
+    eps : float
+        Switching gain of (24).
+    Delta : ndarray (6,)
+        Boundary layers of sat(s_i / Delta_i).
+    Kf : ndarray (4,)
+        Diagonal of K_f (22).
+    Kp : ndarray (2,)
+        Diagonal of K_p (22).
+    mode : int
+        :data:`SAT` or :data:`SGN`.
+    """
+
+    code: int
+    beta_hat: np.ndarray
+    delta_beta: np.ndarray
+    df_arm: np.ndarray
+    df_obj: np.ndarray
+    R: np.ndarray
+    eps: float
+    Delta: np.ndarray
+    Kf: np.ndarray
+    Kp: np.ndarray
+    mode: int
+
+
+#: The fields of :class:`ControllerData`, in order.
+CONTROLLER_FIELDS = ControllerData._fields
 
 
 @kernel
@@ -79,8 +114,8 @@ def equivalent_velocities(
     ef: np.ndarray,
     ep: np.ndarray,
     ep_dot: np.ndarray,
-    rpd_dot: np.ndarray,
-    rpd_ddot: np.ndarray,
+    rp_d_dot: np.ndarray,
+    rp_d_ddot: np.ndarray,
     Kf: np.ndarray,
     Kp: np.ndarray,
 ):
@@ -96,9 +131,9 @@ def equivalent_velocities(
     rd_eq = np.empty(6)
     rdd_eq = np.empty(6)
     rd_eq[:4] = -Kf * int_ef
-    rd_eq[4:] = rpd_dot - Kp * ep
+    rd_eq[4:] = rp_d_dot - Kp * ep
     rdd_eq[:4] = -Kf * ef
-    rdd_eq[4:] = rpd_ddot - Kp * ep_dot
+    rdd_eq[4:] = rp_d_ddot - Kp * ep_dot
     return rd_eq, rdd_eq
 
 
@@ -194,13 +229,13 @@ def control_torque(
     rp_dot: np.ndarray,
     f_meas: np.ndarray,
     int_ef: np.ndarray,
-    rpd: np.ndarray,
-    rpd_dot: np.ndarray,
-    rpd_ddot: np.ndarray,
-    fd: np.ndarray,
+    rp_d: np.ndarray,
+    rp_d_dot: np.ndarray,
+    rp_d_ddot: np.ndarray,
+    f_d: np.ndarray,
     lengths: np.ndarray,
     geom: np.ndarray,
-    ctrl: tuple,
+    ctrl: ControllerData,
     kin=None,
 ):
     """The VSC law (24) applied in joint space as (33).
@@ -226,17 +261,15 @@ def control_torque(
         Measured force [f_int; f_n].
     int_ef : ndarray (4,)
         Integral of e_f, N s.
-    rpd, rpd_dot, rpd_ddot : ndarray (2,)
+    rp_d, rp_d_dot, rp_d_ddot : ndarray (2,)
         Desired motion (38) and its derivatives.
-    fd : ndarray (4,)
+    f_d : ndarray (4,)
         Desired force (38).
     lengths : ndarray (2, 3)
     geom : ndarray (5,)
-    ctrl : tuple
-        What the controller knows and its gains, :data:`CONTROLLER_FIELDS` in that order:
-        (beta_hat (14,), delta_beta (14,), delta f~_i bound (3,), delta f~_0 bound (3,), R (6, 6),
-        eps, Delta (6,), K_f diagonal (4,), K_p diagonal (2,), mode :data:`SAT` or :data:`SGN`);
-        :func:`dualarm.simulate.controller_arrays` builds it from a scenario.
+    ctrl : ControllerData
+        What the controller knows and its gains; :func:`dualarm.simulate.controller_data`
+        builds it from a scenario.
     kin : tuple, optional
         (J_q, J_q^{-1}, Jdot_q (6, 6), A, Adot (2, 3, 3)) at (q, q'), as
         :func:`dualarm.reduced.joint_kinematics` returns them and the plant state of
@@ -252,19 +285,20 @@ def control_torque(
     if kin is None:
         kin = joint_kinematics(q, qd, lengths, geom)
     Jq, Jq_inv, Jqd, A, Ad = kin
-    beta_hat, delta_beta, df_arm, df_obj, R, eps, Delta, Kf, Kp, mode = ctrl
-    ef = f_meas - fd
-    ep = rp - rpd
-    ep_dot = rp_dot - rpd_dot
-    s = switching_function(int_ef, ep, ep_dot, Kf, Kp)
-    rd_eq, rdd_eq = equivalent_velocities(int_ef, ef, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp)
+    ef = f_meas - f_d
+    ep = rp - rp_d
+    ep_dot = rp_dot - rp_d_dot
+    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
+    rd_eq, rdd_eq = equivalent_velocities(
+        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, ctrl.Kf, ctrl.Kp
+    )
     Y_r, qdd_eq, qd_eq = reduced_regressor_from_grasps(
         Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
     )
-    dfbar = disturbance_bound_from_grasps(A, geom[3], df_arm, df_obj)
-    dT = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
-    sw = switching_term(s, Delta, mode)
-    T = dot(Y_r, beta_hat) - dot(R, s) - dT * sw - eps * sw
+    dfbar = disturbance_bound_from_grasps(A, geom[3], ctrl.df_arm, ctrl.df_obj)
+    dT = uncertainty_bound(Y_r, Jq_inv, ctrl.delta_beta, dfbar)
+    sw = switching_term(s, ctrl.Delta, ctrl.mode)
+    T = dot(Y_r, ctrl.beta_hat) - dot(ctrl.R, s) - dT * sw - ctrl.eps * sw
     for i in range(4):
         T[i] += f_meas[i]  # + B f, B = [I_4, 0]^T
     tau = np.empty(6)  # J_q^T T
