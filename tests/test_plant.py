@@ -9,6 +9,7 @@ from dualarm import closed_chain as cc
 from dualarm import reduced as rd
 from dualarm.arm import arm_dynamics_kernel, arm_jacobian
 from dualarm.plant import (
+    MANIFOLD_OK,
     constrained_accelerations,
     kkt_system,
     manifold_state,
@@ -266,8 +267,9 @@ def test_plant_state_shares_the_kinematics_of_the_per_equation_functions(state, 
     signs = np.sign([q[1], q[4]])
     z = np.concatenate([rp, rp_dot])
     out = plant_state(z, f1, f2, f0, beta, LENGTHS, GEOM, signs)
-    q_, qd_, K, b, Jq, Jq_inv, Jqd, Jqd_qd, A, Ad, status = out
-    assert status == 0
+    assert out.status == MANIFOLD_OK
+    q_, qd_, K, b, Jq, Jq_inv, Jqd = out.q, out.qd, out.K, out.b, out.Jq, out.Jq_inv, out.Jqd
+    Jqd_qd, A, Ad = out.Jqd_qd, out.A, out.Ad
     np.testing.assert_allclose(q_, q, rtol=1e-13, atol=1e-13)
     np.testing.assert_allclose(qd_, qd, rtol=1e-13, atol=1e-13)
     close = dict(rtol=1e-12, atol=1e-12)
