@@ -72,6 +72,8 @@ sphinx:
     paper_eqnums: tools/
     # tools/nbclient_wakeup.py: a cell must not stall until its timeout on a missed wake-up.
     nbclient_wakeup: tools/
+    # tools/student_edition.py: DUALARM_EDITION=student builds the book without solutions.
+    student_edition: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -86,9 +88,12 @@ sphinx:
       - sphinx_book_theme
       - sphinx_comments
       - sphinxcontrib.bibtex
+      # numbered {exercise} and collapsible {solution} blocks (sphinx-exercise)
+      - sphinx_exercise
       - vendor_assets
       - paper_eqnums
       - nbclient_wakeup
+      - student_edition
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.
