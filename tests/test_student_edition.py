@@ -1,0 +1,125 @@
+"""The student edition (``DUALARM_EDITION=student``) has every exercise and no solution.
+
+Both editions are built here without executing the chapters (``execute_notebooks: off`` through a
+copy of ``_config.yml``): the solutions are Markdown, so the difference between the editions does
+not depend on execution, and the two builds take well under a minute each instead of the full
+build's minutes. The normal edition built the same way must have every solution, collapsed, so
+that the student check cannot pass on a build that lost its solutions for another reason.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import ROOT, build_command, serve
+
+pytestmark = [pytest.mark.book, pytest.mark.timeout(1200)]
+
+_EXERCISE_LABEL = re.compile(r"^:label: (ex-[\w-]+)", re.M)
+_SOLUTION = re.compile(r"^````\{solution\} (ex-[\w-]+)", re.M)
+
+
+def _chapter_labels(pattern: re.Pattern) -> dict[str, list[str]]:
+    """{chapter stem: [labels]} of the exercises or solutions in book/*.md."""
+    found = {}
+    for md in sorted((ROOT / "book").glob("*.md")):
+        labels = pattern.findall(md.read_text(encoding="utf-8"))
+        if labels:
+            found[md.stem] = labels
+    return found
+
+
+def _build_unexecuted(out: Path, edition: str) -> Path:
+    """``jupyter-book build`` of this tree into ``out`` with execution off; returns the HTML."""
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
+    cfg["execute"]["execute_notebooks"] = "off"
+    # local extensions are found relative to the configuration file: point them at the tree
+    local = cfg["sphinx"]["local_extensions"]
+    cfg["sphinx"]["local_extensions"] = {k: str(ROOT / v) for k, v in local.items()}
+    config = out / "_config.yml"
+    config.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    env = dict(os.environ, DUALARM_EDITION=edition)
+    cmd = [c for c in build_command(out) if c not in ("-W", "-n")] + ["--config", str(config)]
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1100)
+    html = out / "_build" / "html"
+    if proc.returncode != 0 or not (html / "index.html").exists():
+        pytest.fail(f"{edition} build failed ({proc.returncode}):\n{proc.stdout[-4000:]}")
+    return html
+
+
+@pytest.fixture(scope="module")
+def student_html(tmp_path_factory) -> Path:
+    return _build_unexecuted(tmp_path_factory.mktemp("student"), "student")
+
+
+@pytest.fixture(scope="module")
+def teacher_html(tmp_path_factory) -> Path:
+    return _build_unexecuted(tmp_path_factory.mktemp("teacher"), "normal")
+
+
+def _page(html: Path, stem: str) -> str:
+    return (html / "book" / f"{stem}.html").read_text(errors="replace")
+
+
+def test_every_exercise_has_a_solution():
+    """Each {exercise} of the chapters has its {solution}, with the dropdown class."""
+    exercises, solutions = _chapter_labels(_EXERCISE_LABEL), _chapter_labels(_SOLUTION)
+    assert sum(map(len, exercises.values())) >= 20
+    assert exercises == solutions
+    for md in sorted((ROOT / "book").glob("*.md")):
+        text = md.read_text(encoding="utf-8")
+        for block in re.findall(r"````\{solution\}[^\n]*\n([^\n]*)", text):
+            assert block == ":class: dropdown", f"{md.name}: a solution that is not collapsible"
+
+
+def test_normal_edition_has_the_solutions(teacher_html):
+    for stem, labels in _chapter_labels(_SOLUTION).items():
+        page = _page(teacher_html, stem)
+        assert page.count('class="solution') == len(labels), stem
+        assert page.count("dropdown") >= len(labels), stem
+        for label in labels:
+            assert f'id="{label}"' in page, f"{stem}: exercise {label} is not in the page"
+        assert "tag_solution" in page, f"{stem}: the worked answers' check cell is missing"
+
+
+def test_student_edition_has_no_solution(student_html):
+    for stem, labels in _chapter_labels(_EXERCISE_LABEL).items():
+        page = _page(student_html, stem)
+        for label in labels:
+            assert f'id="{label}"' in page, f"{stem}: exercise {label} is missing"
+        assert 'class="solution' not in page, f"{stem}: a solution block"
+        assert "Solution to" not in page, f"{stem}: a solution title"
+        assert "tag_solution" not in page, f"{stem}: a cell that checks the worked answers"
+    # and no page anywhere in the student edition carries a solution
+    for page in student_html.rglob("*.html"):
+        assert 'class="solution' not in page.read_text(errors="replace"), page
+
+
+@pytest.mark.browser
+def test_solution_dropdown_opens_on_click(teacher_html, offline_page):
+    stem, labels = next(iter(_chapter_labels(_SOLUTION).items()))
+    with serve(teacher_html) as url, offline_page(f"{url}book/{stem}.html") as page:
+        # sphinx-togglebutton turns the "dropdown" admonition into a collapsed toggle
+        solution = page.locator("div.solution.dropdown").first
+        body = solution.locator("section").first
+        page.wait_for_selector("div.solution.toggle-hidden")
+        assert not body.is_visible()
+        solution.locator(".admonition-title").click()
+        body.wait_for(state="visible")
+        assert "toggle-hidden" not in solution.get_attribute("class")
+        assert page.outside == []
+
+
+@pytest.mark.browser
+def test_student_edition_shows_exercises_only(student_html, offline_page):
+    stem, labels = next(iter(_chapter_labels(_EXERCISE_LABEL).items()))
+    with serve(student_html) as url, offline_page(f"{url}book/{stem}.html") as page:
+        assert page.locator(f"#{labels[0]}").is_visible()
+        assert page.locator(".solution").count() == 0
+        assert page.get_by_text("Solution to").count() == 0
