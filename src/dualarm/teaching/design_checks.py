@@ -15,7 +15,15 @@ from dataclasses import replace
 from math import isclose
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
+from dualarm.bounds import path_configurations, reaching_time_bound
+from dualarm.closed_chain import internal_force
+from dualarm.forceloop import force_loop, force_loop_along
+from dualarm.montecarlo import precision_ratio
+from dualarm.params import ArmParams, Geometry, ObjectParams, Uncertainty
+from dualarm.scenario import paper_scenario
+from dualarm.simulate import simulate
 from dualarm.teaching.exercises import CheckResult, _as_float, _as_vector, _no_answer
 
 __all__ = [
@@ -39,8 +47,6 @@ __all__ = [
 
 
 def _start_pose(scenario=None):
-    from dualarm.bounds import path_configurations
-    from dualarm.scenario import paper_scenario
 
     sc = paper_scenario() if scenario is None else scenario
     return sc, path_configurations(sc, n=3)[0]
@@ -52,7 +58,6 @@ def _start_pose(scenario=None):
 
 
 def _arm_with_m3(m3: float):
-    from dualarm.params import ArmParams
 
     arm = ArmParams()
     links = (arm.links[0], arm.links[1], replace(arm.links[2], m=m3))
@@ -66,7 +71,6 @@ def link3_mass_range() -> tuple[float, float]:
     beta_i is affine in m_i3, beta_i(m) = beta_i(0) + m b; each entry gives an interval of m,
     and the answer is their intersection with m >= 0.
     """
-    from dualarm.params import Uncertainty
 
     unc = Uncertainty()
     hat, delta = np.asarray(unc.beta_hat_arm), np.asarray(unc.delta_beta_arm)
@@ -130,7 +134,6 @@ LOAD_LIMIT_ROBOT2 = 40.0  # N, the vertical force robot 2's wrist may carry in t
 
 def _static_load() -> np.ndarray:
     """G_0 + F_c at the top of the circle, at rest, f_n = -50 N (exercise ex-static-grasp)."""
-    from dualarm.params import Geometry, ObjectParams
 
     geo, obj = Geometry(), ObjectParams()
     return np.array([0.0, obj.m0 * geo.g - 50.0, 0.0])
@@ -148,7 +151,6 @@ def check_load_sharing(alpha, f_int_y) -> CheckResult:
     f = _as_float(f_int_y, "a number: f_int,y in N")
     if isinstance(f, CheckResult):
         return f
-    from dualarm.closed_chain import internal_force
 
     W = _static_load()
     a_min = 1.0 - LOAD_LIMIT_ROBOT2 / W[1]
@@ -195,17 +197,12 @@ def check_load_sharing(alpha, f_int_y) -> CheckResult:
 def sampled_force_gain_limit(Ts: float = 2e-3) -> float:
     """The largest k of K_f = k I that the force-loop map of :mod:`dualarm.forceloop` predicts
     along the whole path of the paper's scenario with control period ``Ts``."""
-    from dualarm.bounds import path_configurations
-    from dualarm.forceloop import force_loop_along
-    from dualarm.scenario import paper_scenario
 
     sc = replace(paper_scenario(), Ts=Ts)
     return force_loop_along(sc, path_configurations(sc, n=21))["kf_limit_min"]
 
 
 def _run_with_kf(k: float, Ts: float, t_final: float):
-    from dualarm.scenario import paper_scenario
-    from dualarm.simulate import simulate
 
     sc = paper_scenario()
     return simulate(replace(sc, Ts=Ts, gains=replace(sc.gains, Kf=(k,) * 4)), t_final)
@@ -265,9 +262,6 @@ def check_force_gain_for_sampling(k_predicted, k_chosen, Ts: float = 2e-3) -> Ch
 def fastest_force_gain(scenario=None) -> tuple[float, float]:
     """The k of K_f = k I that minimises the spectral radius of Gamma = I - S_hat k at the start
     pose, and that radius, by a bounded numerical minimisation over 0 < k < the K_f limit."""
-    from scipy.optimize import minimize_scalar
-
-    from dualarm.forceloop import force_loop
 
     sc, q = _start_pose(scenario)
     S = force_loop(sc, q).S_hat
@@ -291,7 +285,6 @@ def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
     r = _as_float(rho_star, "a number: rho*")
     if isinstance(r, CheckResult):
         return r
-    from dualarm.forceloop import force_loop
 
     sc, q = _start_pose()
     lam = np.sort(np.linalg.eigvals(force_loop(sc, q).S_hat).real)
@@ -335,7 +328,6 @@ def delayed_force_gain_limit(scenario=None) -> float:
     """Largest k of K_f = k I for which the force loop with a one-sample-old measurement,
     f(t_{k+1}-) - f* = (f(t_k-) - f*) - S_hat K_f (f(t_{k-1}-) - f*), converges at the start pose
     (companion matrix, scanned then bisected)."""
-    from dualarm.forceloop import force_loop
 
     sc, q = _start_pose(scenario)
     S = force_loop(sc, q).S_hat
@@ -361,7 +353,6 @@ def check_delayed_force_limit(k_limit, paper_still_converges) -> CheckResult:
         return k
     if not isinstance(paper_still_converges, (bool, np.bool_)):
         return CheckResult(False, "The second answer is True or False.")
-    from dualarm.forceloop import force_loop
 
     sc, q = _start_pose()
     expected = delayed_force_gain_limit()
@@ -398,7 +389,6 @@ T_REACH_SPEC = 0.2  # s, the guaranteed reaching time asked for
 
 
 def _scaled_R(scale: float, initial_error=(0.05, 0.0)):
-    from dualarm.scenario import paper_scenario
 
     sc = replace(paper_scenario(), initial_error=initial_error)
     return replace(sc, gains=replace(sc.gains, R=np.asarray(sc.gains.R, dtype=float) * scale))
@@ -406,7 +396,6 @@ def _scaled_R(scale: float, initial_error=(0.05, 0.0)):
 
 def reaching_time_for_R_scale(scale: float) -> float:
     """t_max of (26) for the 5 cm initial error with R = scale * R_paper (eps unchanged)."""
-    from dualarm.bounds import reaching_time_bound
 
     return float(reaching_time_bound(_scaled_R(scale)).t_max)
 
@@ -430,8 +419,6 @@ def check_reaching_gain_design(scale) -> CheckResult:
             else ""
         )
         return CheckResult(False, f"With c = {c:g}, t_max = {t:.3f} s > 0.2 s.{hint}")
-    from dualarm.montecarlo import precision_ratio
-    from dualarm.simulate import simulate
 
     run = simulate(_scaled_R(c), 1.5)
     if not run.success:
@@ -487,8 +474,6 @@ def check_precision_design(Delta_x, Kp_x) -> CheckResult:
             False,
             f"Guaranteed precision Delta_x / K_p,x = {precision * 1e3:.3g} mm > 1.5 mm{unit}.",
         )
-    from dualarm.scenario import paper_scenario
-    from dualarm.simulate import simulate
 
     sc = paper_scenario()
     Delta = np.asarray(sc.gains.Delta_vector, dtype=float)
@@ -519,7 +504,6 @@ TOOL_MASS_MAX = 2.0  # kg, the heaviest tool of the exercise
 def tool_uncertainty(m_max: float = TOOL_MASS_MAX) -> np.ndarray:
     """The smallest delta_beta_arm, around the paper's beta_hat_arm, whose box of (7) holds the
     true beta_i for every tool mass 0 ... ``m_max`` kg added to the third link (at l_ic3)."""
-    from dualarm.params import ArmParams, Uncertainty
 
     hat = np.asarray(Uncertainty().beta_hat_arm, dtype=float)
     m3 = ArmParams().links[2].m
@@ -534,7 +518,6 @@ def check_tool_uncertainty(delta_beta_arm) -> CheckResult:
     a = _as_vector(delta_beta_arm, 6, "a list of the six numbers delta_beta_i1 ... delta_beta_i6")
     if isinstance(a, CheckResult):
         return a
-    from dualarm.params import ArmParams, Uncertainty
 
     unc = Uncertainty()
     expected = tool_uncertainty()
@@ -562,9 +545,6 @@ def check_tool_uncertainty(delta_beta_arm) -> CheckResult:
             f"The box holds every tool, but delta_beta_i{k} is larger than needed: a larger "
             "box means a larger switching gain T_d. Take max over both ends of |beta - beta_hat|.",
         )
-    from dualarm.montecarlo import precision_ratio
-    from dualarm.scenario import paper_scenario
-    from dualarm.simulate import simulate
 
     sc = paper_scenario()
     heavy = _arm_with_m3(ArmParams().links[2].m + TOOL_MASS_MAX)
