@@ -72,6 +72,9 @@ sphinx:
     paper_eqnums: tools/
     # tools/nbclient_wakeup.py: a cell must not stall until its timeout on a missed wake-up.
     nbclient_wakeup: tools/
+    # tools/static_book_env.py: sets DUALARM_STATIC_BOOK=1 for the kernels of the build, so
+    # that a kernel-only slider is drawn disabled in the static pages.
+    static_book_env: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -89,6 +92,9 @@ sphinx:
       - vendor_assets
       - paper_eqnums
       - nbclient_wakeup
+      # {exercise} and {solution} directives
+      - sphinx_exercise
+      - static_book_env
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.

@@ -32,7 +32,7 @@ T_s; f_m at t_k is the force the previous input produced), which turns the algeb
 the scalar case of :mod:`dualarm.forceloop`, stable for 0 < K_f < 2 / m_hat.
 
 The simulator integrates the piecewise-linear plant exactly (matrix exponentials, contact
-changes located by bisection), so a wall of 1e9 N/m costs nothing in accuracy.
+changes located by root finding), so a wall of 1e9 N/m costs nothing in accuracy.
 """
 
 from __future__ import annotations
@@ -651,30 +651,47 @@ def _mode_matrices(case: SlidingCase) -> tuple[np.ndarray, np.ndarray]:
     return A[0], A[1]
 
 
+def _gap(plant: WallPlant, z: np.ndarray) -> float:
+    """min(xi, xi + (b_w / k_w) v): > 0 exactly when the wall pushes (continuous in z)."""
+    return min(z[_XI], z[_XI] + plant.b_w / plant.k_w * z[_V])
+
+
 def _in_contact(plant: WallPlant, z: np.ndarray) -> bool:
-    return bool(z[_XI] > 0.0 and plant.k_w * z[_XI] + plant.b_w * z[_V] > 0.0)
+    return bool(_gap(plant, z) > 0.0)
 
 
 def _advance(case, A_modes, Phi_modes, z: np.ndarray, h: float) -> np.ndarray:
-    """z after h seconds, exactly per mode; a contact change inside is located by bisection."""
+    """z after h seconds, exactly per mode; a contact change inside is located by regula falsi
+    (Illinois) on :func:`_gap` and the rest of the interval is run in the new mode."""
     plant = case.plant
     c = _in_contact(plant, z)
     z1 = Phi_modes[c] @ z
     if _in_contact(plant, z1) == c:
         return z1
+    A = A_modes[c]
     lo, hi = 0.0, h
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        if _in_contact(plant, _expm(A_modes[c] * mid) @ z) == c:
-            lo = mid
+    g_lo, g_hi = _gap(plant, z), _gap(plant, z1)
+    side = 0
+    for _ in range(60):
+        tau = (lo * g_hi - hi * g_lo) / (g_hi - g_lo) if g_hi != g_lo else 0.5 * (lo + hi)
+        if not lo < tau < hi:
+            tau = 0.5 * (lo + hi)
+        g = _gap(plant, _expm(A * tau) @ z)
+        if (g > 0.0) == c:
+            lo, g_lo = tau, g
+            if side == -1:
+                g_hi *= 0.5
+            side = -1
         else:
-            hi = mid
-    z_mid = _expm(A_modes[c] * hi) @ z
-    rest = h - hi
-    if rest <= 0.0:
-        return z_mid
+            hi, g_hi = tau, g
+            if side == 1:
+                g_lo *= 0.5
+            side = 1
+        if hi - lo <= 1e-12 * h:
+            break
+    z_mid = _expm(A * hi) @ z
     c2 = _in_contact(plant, z_mid)
-    return _expm(A_modes[c2] * rest) @ z_mid
+    return _expm(A_modes[c2] * (h - hi)) @ z_mid if h > hi else z_mid
 
 
 def simulate_1d(case: SlidingCase, t_final: float) -> SlidingRun:
@@ -684,7 +701,7 @@ def simulate_1d(case: SlidingCase, t_final: float) -> SlidingRun:
     previous input) and the integral of the force error, computes u_k and s_k
     (:func:`control_input`), and holds u_k until t_{k+1}. The plant is piecewise linear
     (free / in contact), so each sub-interval of T_s / substeps is integrated exactly with a
-    matrix exponential; a contact change inside one is located by bisection.
+    matrix exponential; a contact change inside one is located by root finding.
 
     Parameters
     ----------

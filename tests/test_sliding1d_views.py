@@ -1,0 +1,109 @@
+"""Figures and sliders of the one-degree-of-freedom warm-up."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import re
+from pathlib import Path
+
+import pytest
+
+from dualarm.sliding1d import SlidingGains, contact_case, free_motion_case, simulate_1d
+from dualarm.views.sliding1d_explorer import (
+    case_from_values,
+    explorer_update_1d,
+    live_explorer_1d,
+    static_book,
+    static_grid_1d,
+)
+from dualarm.views.sliding1d_plots import (
+    force_time_plots,
+    phase_plane,
+    position_time_plots,
+    run_panel,
+)
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def runs():
+    pos = simulate_1d(free_motion_case(), 0.6)
+    force = simulate_1d(contact_case(), 0.2)
+    return pos, force
+
+
+def _labelled(fig):
+    assert fig.get_facecolor()[:3] == (1.0, 1.0, 1.0)
+    for ax in fig.axes:
+        assert "[" in ax.get_ylabel(), ax.get_ylabel()  # a unit on every y axis
+
+
+def test_figures_have_units_and_white_faces(runs):
+    pos, force = runs
+    for fig in (phase_plane([pos]), position_time_plots(pos, 0.3), force_time_plots(force)):
+        _labelled(fig)
+    _labelled(run_panel(pos))
+    _labelled(run_panel(force))
+    assert "[mm]" in phase_plane(pos).axes[0].get_xlabel()
+    with pytest.raises(ValueError, match="runs"):
+        phase_plane([])
+
+
+def test_case_from_values_and_bad_values():
+    case = case_from_values({"lam": 5.0, "Ts": 2e-3})
+    assert case.gains.lam == 5.0 and case.Ts == 2e-3
+    assert case_from_values({"K_f": 1.5}, "force").gains.K_f == 1.5
+    with pytest.raises(ValueError, match="K_f"):
+        case_from_values({"K_f": 1.0}, "position")
+    with pytest.raises(ValueError, match="mode"):
+        case_from_values({}, "impedance")
+    with pytest.raises(TypeError, match="values"):
+        case_from_values([("lam", 1.0)])
+    out = explorer_update_1d({"lam": -1.0})
+    assert not out.ok and "lam" in out.message and out.run is None
+
+
+def test_explorer_update_reports_the_numbers_of_its_run():
+    out = explorer_update_1d({"K_f": 2.1}, "force")
+    assert "lost contact" in out.message and not out.ok
+    good = explorer_update_1d({"K_f": 0.5}, "force")
+    assert good.ok and "Γ = 1 − m̂K_f = 0.5" in good.message
+    assert good.png[:8] == b"\x89PNG\r\n\x1a\n" and good.png != out.png
+
+
+def test_static_grid_holds_one_panel_per_point_and_one_range_per_axis():
+    grid = static_grid_1d("force", {"K_f": [0.5, 2.1], "Ts": [1e-3, 2e-3]}, start={"K_f": 2.1})
+    html = grid._repr_html_()
+    assert html.count('type="range"') == 2
+    assert html.count('class="dualarm-panel"') == 4
+    assert html.count(" hidden>") == 3
+    assert len(re.findall(r'alt="Contact force', html)) == 4
+    assert 'aria-label="K_f [1/kg]"' in html and "dualarm-status" in html
+    assert "lost contact" in grid.outputs[2].message  # K_f = 2.1, Ts = 1 ms: shown first
+    with pytest.raises(ValueError, match="lam"):
+        static_grid_1d("force", {"lam": [1.0]})
+
+
+def test_live_explorer_is_disabled_with_a_note_in_the_static_book(monkeypatch):
+    monkeypatch.setenv("DUALARM_STATIC_BOOK", "1")
+    assert static_book()
+    ex = live_explorer_1d("position")
+    assert ex.disabled and all(s.disabled for s in ex.sliders.values())
+    assert "disabled" in ex.children[0].value
+    monkeypatch.delenv("DUALARM_STATIC_BOOK")
+    live = live_explorer_1d("force", base=contact_case(gains=SlidingGains(K_f=0.5)))
+    assert not live.disabled
+    before = live.last.message
+    live.sliders["K_f"].value = 1.5  # a release re-simulates
+    assert live.last.message != before and "K_f = 1.5" in live.last.message
+
+
+def test_the_book_build_extension_sets_the_variable(monkeypatch):
+    monkeypatch.delenv("DUALARM_STATIC_BOOK", raising=False)
+    spec = importlib.util.spec_from_file_location("_ext", ROOT / "tools/static_book_env.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.setup(None)
+    assert os.environ["DUALARM_STATIC_BOOK"] == "1"
