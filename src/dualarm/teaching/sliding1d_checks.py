@@ -73,7 +73,7 @@ def check_sliding1d_kf_limit(answer) -> CheckResult:
     a = _as_float(answer, "a gain K_f in 1/kg")
     if isinstance(a, CheckResult):
         return a
-    case = contact_case(knowledge=ModelKnowledge(m_hat=0.8, delta_m=0.3))
+    case = contact_case(knowledge=ModelKnowledge(m_hat=0.8, delta_m=0.45))
     right = force_loop_1d(case).kf_limit
     if _close(a, right):
         return CheckResult(True, f"|1 - m_hat K_f| < 1 gives K_f < 2 / m_hat = {right:g} 1/kg.")

@@ -133,12 +133,12 @@ def force_time_plots(runs, labels=None) -> Figure:
 
 def run_panel(run: SlidingRun) -> Figure:
     """One compact panel for the explorers: the phase plane and e(t) (position), or f(t) and
-    s_f(t) (force), side by side."""
+    s_f(t) (force), side by side. No legends (the explorers draw dozens of panels, and text is
+    most of the drawing time): the sliding line is black, the bounds dashed purple."""
     fig, ax = _figure(1, 2, width=8.0, height=3.2)
     a, b = ax[0, 0], ax[0, 1]
     if run.case.task.mode == "position":
         _draw_phase(a, [run], ["trajectory"])
-        a.legend(loc="upper right", fontsize=8)
         g = run.case.gains
         b.plot(run.t, run.e * 1e3, color=style.ROLE["actual"], label="$e$")
         if g.switching == "sat":
@@ -151,7 +151,6 @@ def run_panel(run: SlidingRun) -> Figure:
         a.axhline(run.case.task.f_d, color=style.ROLE["desired"], ls="--", lw=1.0, label="$f_d$")
         a.set_ylabel("$f$ [N]")
         a.set_xlabel("$t$ [s]")
-        a.legend(loc="lower right", fontsize=8)
         b.plot(run.t, run.s, color=style.ROLE["actual"], lw=1.0)
         b.set_ylabel(r"$s_f$ [m/s]")
     b.set_xlabel("$t$ [s]")
