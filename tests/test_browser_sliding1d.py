@@ -1,0 +1,80 @@
+"""Browser test of the warm-up chapter's built page (book/05_sliding_mode_1d.md), offline.
+
+The precomputed grids (:func:`dualarm.views.sliding1d_explorer.static_grid_1d`) switch between
+their build-time runs with plain HTML range inputs, no kernel and no widget manager; the live
+sliders, which need a kernel, are shown disabled under a note; no request leaves 127.0.0.1.
+The page comes from the session's book build (``built_html`` and ``book_url`` in
+tests/conftest.py).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+pytestmark = [pytest.mark.book, pytest.mark.browser]
+
+PAGE = "book/05_sliding_mode_1d.html"
+
+
+@pytest.fixture
+def page(offline_page, built_html, book_url):
+    """The chapter page, offline: see ``open_offline_page`` in tests/conftest.py."""
+    assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
+    # the page holds some forty precomputed PNG panels (about 1.4 MB): allow a slow load
+    with offline_page(f"{book_url.rstrip('/')}/{PAGE}", timeout=120_000) as pg:
+        yield pg
+
+
+def _wait_text(page, element, text: str) -> None:
+    page.wait_for_function(
+        "([el, t]) => el.innerText.includes(t)",
+        arg=[element.element_handle(), text],
+        timeout=10_000,
+    )
+
+
+def _shown_src(grid) -> str:
+    return grid.locator(".dualarm-panel:not([hidden]) img").get_attribute("src")
+
+
+def test_position_grid_switches_panels_without_kernel(page):
+    grid = page.locator('.dualarm-sliding1d-grid[data-mode="position"]')
+    grid.wait_for(state="visible", timeout=30_000)
+    status = grid.locator(".dualarm-status")
+    _wait_text(page, status, "λ = 5 1/s, η = 0.5 m/s², Δ = 0.05 m/s")
+    assert grid.locator(".dualarm-panel:not([hidden])").count() == 1
+    src0 = _shown_src(grid)
+    slider = grid.locator('input[type="range"][aria-label^="λ"]')
+    slider.focus()
+    page.keyboard.press("ArrowRight")  # lambda 5 -> 20
+    _wait_text(page, status, "λ = 20 1/s, η = 0.5 m/s², Δ = 0.05 m/s")
+    assert _shown_src(grid) != src0
+    assert grid.locator(".dualarm-panel:not([hidden])").count() == 1
+    assert "20" in slider.locator("xpath=following-sibling::output").inner_text()
+    assert page.outside == []
+
+
+def test_force_grid_shows_the_lost_contact_beyond_the_limit(page):
+    grid = page.locator('.dualarm-sliding1d-grid[data-mode="force"]')
+    grid.wait_for(state="visible", timeout=30_000)
+    status = grid.locator(".dualarm-status")
+    _wait_text(page, status, "K_f = 0.3 1/kg")
+    slider = grid.locator('input[type="range"][aria-label^="K_f"]')
+    slider.focus()
+    for _ in range(3):  # 0.3 -> 1 -> 1.9 -> 2.1
+        page.keyboard.press("ArrowRight")
+    _wait_text(page, status, "K_f = 2.1 1/kg")
+    assert "lost contact" in status.inner_text()
+    assert page.outside == []
+
+
+def test_live_sliders_are_disabled_under_a_note(page):
+    live = page.locator(".dualarm-sliding1d-live").first
+    live.wait_for(state="visible", timeout=30_000)
+    assert "sliders are disabled" in live.inner_text()
+    tracks = live.locator(".widget-slider .noUi-target")
+    assert tracks.count() == 4
+    for i in range(4):
+        assert tracks.nth(i).get_attribute("disabled") == "true"
+    readouts = live.locator(".widget-slider .widget-readout")
+    assert all(readouts.nth(i).get_attribute("contenteditable") == "false" for i in range(4))
