@@ -74,6 +74,9 @@ sphinx:
     nbclient_wakeup: tools/
     # tools/student_edition.py: DUALARM_EDITION=student builds the book without solutions.
     student_edition: tools/
+    # tools/static_book_env.py: sets DUALARM_STATIC_BOOK=1 for the kernels of the build, so
+    # that a kernel-only slider is drawn disabled in the static pages.
+    static_book_env: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -94,6 +97,7 @@ sphinx:
       - paper_eqnums
       - nbclient_wakeup
       - student_edition
+      - static_book_env
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.
