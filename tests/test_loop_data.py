@@ -105,6 +105,10 @@ def test_run_of_takes_one_run_of_a_batch_record_field_by_field():
             Kf=rng.normal(size=4),
             Kp=rng.normal(size=2),
             mode=k % 2,
+            hyb_Kp=rng.normal(size=2),
+            hyb_Kd=rng.normal(size=2),
+            hyb_Kfp=rng.normal(size=4),
+            hyb_Kfi=rng.normal(size=4),
         )
         for k in range(3)
     ]
@@ -124,8 +128,10 @@ def test_run_of_takes_one_run_of_a_batch_record_field_by_field():
 def test_the_scenario_names_its_controller():
     assert paper_scenario().controller == "vsc"
     assert controller_code("vsc") == CONTROLLERS["vsc"]
-    with pytest.raises(ValueError, match=r"controller must be one of \['vsc'"):
+    with pytest.raises(ValueError, match=r"controller must be one of \[.*'vsc'.*'pid'") as exc:
         dataclasses.replace(paper_scenario(), controller="pid")
+    for name in CONTROLLERS:  # the message lists every valid name
+        assert repr(name) in str(exc.value)
     with pytest.raises(TypeError, match="controller must be a str"):
         dataclasses.replace(paper_scenario(), controller=0)
 

@@ -6,6 +6,17 @@ A scenario names its controller (:attr:`dualarm.Scenario.controller`, default ``
 Every controller receives the same inputs: the measured state and force, the desired motion and
 force, the kinematics at t_k, and one :class:`dualarm.vsc.ControllerData` record.
 
+The controllers (the keys of :data:`CONTROLLERS`):
+
+* ``"vsc"``: the law (24) of Theorem 1, :func:`dualarm.vsc.control_torque`.
+* ``"nominal"``: the same law with its robust terms off (T_d = 0, eps = 0), with the estimate
+  beta_hat: T = Y(r, r', r_eq'', r_eq') beta_hat - R s + B f (:func:`nominal_torque`).
+* ``"exact"``: the same law as ``"nominal"`` with the true beta in place of beta_hat
+  (:func:`dualarm.simulate.controller_data` hands it the plant's beta): what a model-based law
+  without a robust term achieves when only the disturbances are unknown.
+* ``"hybrid"``: a hybrid position/force controller in the spirit of Raibert and Craig (1981)
+  with no dynamic model beyond gravity compensation (:func:`hybrid_torque`).
+
 Adding a controller is one kernel with the signature of :func:`controller_torque` (less
 ``code``), one entry in :data:`CONTROLLERS` and one branch in :func:`controller_torque`.
 """
@@ -15,15 +26,32 @@ from __future__ import annotations
 import numpy as np
 
 from dualarm._jit import kernel
-from dualarm.vsc import ControllerData, control_torque
+from dualarm._linalg import dot
+from dualarm.closed_chain import chain_regressor_from_grasps
+from dualarm.reduced import joint_kinematics, reduced_regressor_from_grasps
+from dualarm.vsc import ControllerData, control_torque, equivalent_velocities, switching_function
 
-__all__ = ["VSC", "CONTROLLERS", "controller_code", "controller_torque"]
+__all__ = [
+    "VSC",
+    "NOMINAL",
+    "EXACT",
+    "HYBRID",
+    "CONTROLLERS",
+    "controller_code",
+    "controller_torque",
+    "nominal_torque",
+    "gravity_torque",
+    "hybrid_torque",
+]
 
 #: Controller codes, as the compiled loop sees them.
 VSC = 0
+NOMINAL = 1
+EXACT = 2
+HYBRID = 3
 
 #: The valid values of :attr:`dualarm.Scenario.controller`, and their codes.
-CONTROLLERS = {"vsc": VSC}
+CONTROLLERS = {"vsc": VSC, "nominal": NOMINAL, "exact": EXACT, "hybrid": HYBRID}
 
 
 def controller_code(name) -> int:
@@ -65,6 +93,137 @@ def controller_torque(
         The switching function (22) at t_k (every controller reports it, for comparison).
     """
     # one branch per controller other than the VSC law, which is the last, default one
+    if ctrl.code == NOMINAL or ctrl.code == EXACT:  # the same law; they differ in ctrl.beta_hat
+        return nominal_torque(
+            q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom, ctrl,
+            kin,
+        )  # fmt: skip
+    if ctrl.code == HYBRID:
+        return hybrid_torque(
+            q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom, ctrl,
+            kin,
+        )  # fmt: skip
     return control_torque(
         q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom, ctrl, kin
     )
+
+
+@kernel
+def _joint_torque(Jq: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """tau = J_q^T T (6,), the joint torque of a task-space force T (19), written out."""
+    tau = np.empty(6)
+    for i in range(6):
+        acc = 0.0
+        for j in range(6):
+            acc += Jq[j, i] * T[j]
+        tau[i] = acc
+    return tau
+
+
+@kernel(inline=False)
+def nominal_torque(
+    q: np.ndarray,
+    qd: np.ndarray,
+    rp: np.ndarray,
+    rp_dot: np.ndarray,
+    f_meas: np.ndarray,
+    int_ef: np.ndarray,
+    rp_d: np.ndarray,
+    rp_d_dot: np.ndarray,
+    rp_d_ddot: np.ndarray,
+    f_d: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    ctrl: ControllerData,
+    kin=None,
+):
+    """The law (24) without its robust terms (T_d = 0, eps = 0), applied as (33).
+
+    T = Y(r, r', r_eq'', r_eq') beta_hat - R s + B f,   tau = J_q^T T,
+
+    with r_eq', r_eq'' of (24) and s of (22), i.e. the certainty-equivalence part
+    H_hat r_eq'' + C_hat_r r_eq' + G_hat_r of (20) plus the reaching term and the measured force.
+    ``ctrl.beta_hat`` is the estimate for ``"nominal"`` and the true beta for ``"exact"``.
+    Parameters and returns as :func:`dualarm.vsc.control_torque` (``kin`` is computed here
+    when not given).
+    """
+    if kin is None:
+        kin = joint_kinematics(q, qd, lengths, geom)
+    Jq, Jq_inv, Jqd, A, Ad = kin
+    ef = f_meas - f_d
+    ep = rp - rp_d
+    ep_dot = rp_dot - rp_d_dot
+    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
+    rd_eq, rdd_eq = equivalent_velocities(
+        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, ctrl.Kf, ctrl.Kp
+    )
+    Y_r, _, _ = reduced_regressor_from_grasps(
+        Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
+    )
+    T = dot(Y_r, ctrl.beta_hat) - dot(ctrl.R, s)
+    for i in range(4):
+        T[i] += f_meas[i]  # + B f
+    return _joint_torque(Jq, T), s
+
+
+@kernel
+def gravity_torque(q: np.ndarray, qd: np.ndarray, A, Ad, beta, lengths, geom) -> np.ndarray:
+    """The gravity torque G(q) (6,) of (13) for the parameters ``beta`` (14,).
+
+    It is the regressor (20) at zero equivalent velocity and acceleration: Y(q, q', 0, 0) beta
+    = M 0 + C 0 + G = G (the regressor is linear in q_eq'', q_eq', so q' drops out).
+    """
+    zero = np.zeros(6)
+    Y = chain_regressor_from_grasps(q, qd, A, Ad, zero, zero, lengths, geom)
+    return dot(Y, beta)
+
+
+@kernel(inline=False)
+def hybrid_torque(
+    q: np.ndarray,
+    qd: np.ndarray,
+    rp: np.ndarray,
+    rp_dot: np.ndarray,
+    f_meas: np.ndarray,
+    int_ef: np.ndarray,
+    rp_d: np.ndarray,
+    rp_d_dot: np.ndarray,
+    rp_d_ddot: np.ndarray,
+    f_d: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    ctrl: ControllerData,
+    kin=None,
+):
+    """A hybrid position/force controller (Raibert and Craig, 1981) in the coordinates r (17).
+
+    The task coordinates r = [r_f; r_p] split the directions into force-controlled ones (r_f,
+    the constraints, conjugate to f = [f_int; f_n]) and motion-controlled ones (r_p = [x, theta])
+    with no selection matrix to choose: the split is the one of (17). With e_p = r_p - r_pd and
+    e_f = f - f_d (measured force),
+
+    T_p = -K_P e_p - K_D e_p',   T_f = f_d - K_FP e_f - K_FI int e_f,
+    tau = G_hat(q) + J_q^T [T_f; T_p],
+
+    K_P, K_D, K_FP, K_FI diagonal (``ctrl.hyb_Kp``, ``hyb_Kd``, ``hyb_Kfp``, ``hyb_Kfi``, from
+    :class:`dualarm.scenario.HybridGains`), and G_hat the gravity torque of (13) with beta_hat
+    (:func:`gravity_torque`). No inertia, Coriolis or disturbance model: PD on the motion, PI
+    on the force around the desired force as feedforward. Parameters and returns as
+    :func:`dualarm.vsc.control_torque`; s is the switching function (22), for comparison only.
+    """
+    if kin is None:
+        kin = joint_kinematics(q, qd, lengths, geom)
+    Jq, _, _, A, Ad = kin
+    ep = rp - rp_d
+    ep_dot = rp_dot - rp_d_dot
+    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
+    T = np.empty(6)
+    for i in range(4):
+        T[i] = f_d[i] - ctrl.hyb_Kfp[i] * (f_meas[i] - f_d[i]) - ctrl.hyb_Kfi[i] * int_ef[i]
+    for i in range(2):
+        T[4 + i] = -ctrl.hyb_Kp[i] * ep[i] - ctrl.hyb_Kd[i] * ep_dot[i]
+    tau = _joint_torque(Jq, T)
+    G = gravity_torque(q, qd, A, Ad, ctrl.beta_hat, lengths, geom)
+    for i in range(6):
+        tau[i] += G[i]
+    return tau, s

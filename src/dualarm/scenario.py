@@ -19,6 +19,7 @@ from dualarm.plant import manifold_state
 
 __all__ = [
     "Gains",
+    "HybridGains",
     "DesiredTrajectory",
     "Scenario",
     "paper_scenario",
@@ -136,6 +137,59 @@ class Gains:
 
 
 @dataclass(frozen=True)
+class HybridGains:
+    """Gains of the hybrid position/force controller ``"hybrid"``
+    (:func:`dualarm.controllers.hybrid_torque`), in the coordinates r = [r_f; r_p] of (17).
+
+    Ordering as in (22): force directions [f_int,x, f_int,y, m_int,z, f_n], motion directions
+    [x, theta]. The defaults are the result of the tuning search of the baselines chapter
+    (:func:`dualarm.baselines.tune_hybrid` on the paper's scenario).
+
+    Attributes
+    ----------
+    Kp : 2-vector
+        Stiffness on (x, theta), N/m and N m/rad, > 0.
+    Kd : 2-vector
+        Damping on (x, theta), N s/m and N m s/rad, > 0.
+    Kfp : 4-vector
+        Proportional gain on the force error, dimensionless, in [0, 1) (the measured force is
+        one sample old, and the force is algebraic in the torque: K_FP >= 1 makes the sampled
+        force loop unstable).
+    Kfi : 4-vector
+        Integral gain on the force error, 1/s, > 0.
+    """
+
+    Kp: tuple | np.ndarray = (4000.0, 400.0)
+    Kd: tuple | np.ndarray = (400.0, 40.0)
+    Kfp: tuple | np.ndarray = (0.5, 0.5, 0.5, 0.5)
+    Kfi: tuple | np.ndarray = (100.0, 100.0, 100.0, 100.0)
+
+    def __post_init__(self) -> None:
+        _vector("Kp", self.Kp, 2)
+        _vector("Kd", self.Kd, 2)
+        _vector("Kfi", self.Kfi, 4)
+        kfp = _vector("Kfp", self.Kfp, 4, positive=False)
+        if np.any(kfp < 0.0) or np.any(kfp >= 1.0):
+            raise ValueError(f"Kfp must lie in [0, 1) element-wise, got {kfp}")
+
+    @property
+    def Kp_vector(self) -> np.ndarray:
+        return np.asarray(self.Kp, dtype=float) * np.ones(2)
+
+    @property
+    def Kd_vector(self) -> np.ndarray:
+        return np.asarray(self.Kd, dtype=float) * np.ones(2)
+
+    @property
+    def Kfp_vector(self) -> np.ndarray:
+        return np.asarray(self.Kfp, dtype=float) * np.ones(4)
+
+    @property
+    def Kfi_vector(self) -> np.ndarray:
+        return np.asarray(self.Kfi, dtype=float) * np.ones(4)
+
+
+@dataclass(frozen=True)
 class DesiredTrajectory:
     """Desired motion and force of (38).
 
@@ -247,7 +301,11 @@ class Scenario:
         Inverse-kinematics branch of robot 1 and robot 2 (up: q_i2 < 0 in the robot's own frame).
     controller : str
         The controller the loop runs, a key of :data:`dualarm.controllers.CONTROLLERS`:
-        ``"vsc"``, the law (24) of Theorem 1.
+        ``"vsc"``, the law (24) of Theorem 1; ``"nominal"`` and ``"exact"``, (24) without its
+        robust terms with beta_hat or the true beta; ``"hybrid"``, hybrid position/force
+        control with the gains ``hybrid``.
+    hybrid : HybridGains
+        Gains of the ``"hybrid"`` controller (unused by the others).
     """
 
     system: System = field(default_factory=System)
@@ -261,9 +319,12 @@ class Scenario:
     force_limit: float = 1e4
     elbow: tuple = ("up", "up")
     controller: str = "vsc"
+    hybrid: HybridGains = field(default_factory=HybridGains)
 
     def __post_init__(self) -> None:
         controller_code(self.controller)
+        if not isinstance(self.hybrid, HybridGains):
+            raise TypeError(f"hybrid must be a HybridGains, got {type(self.hybrid).__name__}")
         _scalar("Ts", self.Ts)
         if (
             isinstance(self.substeps, bool)

@@ -437,7 +437,8 @@ def scenario_arrays(scenario: Scenario) -> dict:
     return dict(
         substeps=int(scenario.substeps),
         beta=system.beta,
-        beta_hat=unc.beta_hat,
+        # "exact" is the law of "nominal" told the plant's true parameters
+        beta_hat=system.beta if scenario.controller == "exact" else unc.beta_hat,
         delta_beta=unc.delta_beta,
         df_arm=np.asarray(unc.delta_f_arm, dtype=float),
         df_obj=np.asarray(unc.delta_f_object, dtype=float),
@@ -462,6 +463,10 @@ def scenario_arrays(scenario: Scenario) -> dict:
         Kf=gains.Kf_vector,
         Kp=gains.Kp_vector,
         mode=SAT if gains.switching == "sat" else SGN,
+        hyb_Kp=scenario.hybrid.Kp_vector,
+        hyb_Kd=scenario.hybrid.Kd_vector,
+        hyb_Kfp=scenario.hybrid.Kfp_vector,
+        hyb_Kfi=scenario.hybrid.Kfi_vector,
     )
 
 

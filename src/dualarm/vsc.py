@@ -61,6 +61,12 @@ class ControllerData(NamedTuple):
         Diagonal of K_p (22).
     mode : int
         :data:`SAT` or :data:`SGN`.
+    hyb_Kp, hyb_Kd : ndarray (2,)
+        Stiffness (N/m, N m/rad) and damping (N s/m, N m s/rad) of the hybrid controller on
+        (x, theta) (:class:`dualarm.scenario.HybridGains`; only ``"hybrid"`` reads them).
+    hyb_Kfp, hyb_Kfi : ndarray (4,)
+        Proportional (1) and integral (1/s) force gains of the hybrid controller on
+        [f_int; f_n].
     """
 
     code: int
@@ -74,6 +80,10 @@ class ControllerData(NamedTuple):
     Kf: np.ndarray
     Kp: np.ndarray
     mode: int
+    hyb_Kp: np.ndarray
+    hyb_Kd: np.ndarray
+    hyb_Kfp: np.ndarray
+    hyb_Kfi: np.ndarray
 
 
 #: The fields of :class:`ControllerData`, in order.
@@ -148,6 +158,12 @@ def switching_term(s: np.ndarray, Delta: np.ndarray, mode: int) -> np.ndarray:
         Boundary-layer thicknesses (unused when ``mode == SGN``).
     mode : int
         :data:`SAT` or :data:`SGN`.
+    hyb_Kp, hyb_Kd : ndarray (2,)
+        Stiffness (N/m, N m/rad) and damping (N s/m, N m s/rad) of the hybrid controller on
+        (x, theta) (:class:`dualarm.scenario.HybridGains`; only ``"hybrid"`` reads them).
+    hyb_Kfp, hyb_Kfi : ndarray (4,)
+        Proportional (1) and integral (1/s) force gains of the hybrid controller on
+        [f_int; f_n].
     """
     out = np.empty(s.shape[0])
     for i in range(s.shape[0]):
