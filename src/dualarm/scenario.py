@@ -142,8 +142,9 @@ class HybridGains:
     (:func:`dualarm.controllers.hybrid_torque`), in the coordinates r = [r_f; r_p] of (17).
 
     Ordering as in (22): force directions [f_int,x, f_int,y, m_int,z, f_n], motion directions
-    [x, theta]. The defaults are the result of the tuning search of the baselines chapter
-    (:func:`dualarm.baselines.tune_hybrid` on the paper's scenario).
+    [x, theta]. The defaults are a soft starting point (a motion bandwidth of about 9 rad/s on
+    the paper's plant); the baselines chapter tunes the gains with
+    :func:`dualarm.baselines.tune_hybrid` and passes the result as :attr:`Scenario.hybrid`.
 
     Attributes
     ----------
