@@ -112,3 +112,76 @@ def test_reaching_bound_fields_and_monotonicity():
 def test_bad_method():
     with pytest.raises(ValueError, match="method"):
         reaching_time_bound(SC, "guess")
+
+
+def test_controller_inputs_rebuild_the_torque_the_controller_applied():
+    """The inputs switching_amplitude_along rebuilds from the samples give back tau[k] through
+    the law (33) itself, so its delta T is the one the controller used."""
+    from dualarm.bounds import controller_inputs, switching_amplitude_along
+    from dualarm.simulate import controller_arrays
+    from dualarm.vsc import control_torque
+
+    run = simulate(SC, 0.05)
+    ctrl = controller_arrays(SC)
+    for k in (0, 7, len(run.t) - 1):
+        tau, s = control_torque(*controller_inputs(run, k), ctrl)
+        assert np.allclose(tau, run.tau[k], rtol=1e-9, atol=1e-9)
+        assert np.allclose(s, run.s[k], atol=1e-12)
+    dT = switching_amplitude_along(run)
+    assert dT.shape == (len(run.t), 6) and np.all(dT > 0)
+
+
+def test_sat_law_dissipation_inequality():
+    """-s^T R s - sum s_i (dT_i + eps) sat(s_i / Delta_i) + s^T w <= -lambda_min(R)||s||^2 + rho
+    for every |w_i| <= dT_i: the inequality :func:`ultimate_bound` rests on."""
+    rng = np.random.default_rng(3)
+    R = np.diag([2000.0, 2000, 2000, 2000, 1000, 1000])
+    lam = 1000.0
+    eps = 1.0
+    Delta = np.array([0.03, 0.03, 0.03, 0.05, 0.05, 0.03])
+    for _ in range(2000):
+        dT = rng.uniform(0, 500, 6)
+        s = rng.normal(size=6) * rng.choice([1e-3, 1e-2, 1e-1, 1.0])
+        w = dT * rng.uniform(-1, 1, 6)
+        flip = rng.random(6) < 0.5
+        w[flip] = (dT * np.sign(s))[flip]  # the worst error, where it opposes the law
+        w = np.clip(w, -dT, dT)
+        sat = np.clip(s / Delta, -1, 1)
+        lhs = -s @ R @ s - np.sum(s * (dT + eps) * sat) + s @ w
+        rho = np.sum(Delta * dT**2 / (4 * (dT + eps)))
+        assert lhs <= -lam * (s @ s) + rho + 1e-9
+    # and it is tight: at s_i = Delta_i dT_i / (2 (dT_i + eps)), w = dT, R -> 0 it is an equality
+    dT = np.full(6, 100.0)
+    s = Delta * dT / (2 * (dT + eps))
+    lhs = -np.sum(s * (dT + eps) * s / Delta) + s @ dT
+    assert lhs == pytest.approx(np.sum(Delta * dT**2 / (4 * (dT + eps))))
+
+
+def test_ultimate_bound_holds_on_the_paper_run_and_exceeds_the_box():
+    from dualarm.bounds import ultimate_bound
+
+    sc = paper_scenario()
+    run = simulate(sc, 3.0)
+    ub = ultimate_bound(run)
+    late = run.t >= 1.0
+    assert np.linalg.norm(run.s[late], axis=1).max() <= ub.radius
+    assert ub.radius > ub.box_radius  # the provable ball is coarser than the box
+    assert np.allclose(ub.motion_precision, ub.radius / sc.gains.Kp_vector)
+    with pytest.raises(ValueError, match="stride"):
+        ultimate_bound(run, stride=0)
+
+
+def test_scaled_bound_is_unit_dependent_but_invariant_under_uniform_scaling():
+    from dualarm.bounds import scaled_reaching_time_bound
+
+    qs = path_configurations(SC, n=15)
+    rb = reaching_time_bound(SC, qs=qs)
+    one = scaled_reaching_time_bound(SC, np.ones(6), qs)
+    three = scaled_reaching_time_bound(SC, np.full(6, 3.0), qs)
+    assert one.t_max == pytest.approx(rb.t_max) and one.V0 == pytest.approx(rb.V0)
+    assert three.t_max == pytest.approx(rb.t_max)
+    cm = scaled_reaching_time_bound(SC, np.array([100, 100, 1, 100, 100, 1.0]), qs)
+    assert cm.V0 == pytest.approx(rb.V0)  # V is the same number in any units
+    assert cm.t_max > 10 * rb.t_max
+    with pytest.raises(ValueError, match="w must be"):
+        scaled_reaching_time_bound(SC, np.zeros(6))

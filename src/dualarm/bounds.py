@@ -1,12 +1,19 @@
 """Eigenvalue bounds (Properties 1, 4, 7) and the reaching-time bound of Theorem 1, Eqs. (26)-(28).
 
-Two slips of the paper matter here (DESIGN §2, items 6-7):
+Two slips of the paper matter here:
 
 * Property 4's k_q'' = max(k_1'', k_2'') leaves out the object term alpha A_i^T M_0 A_i, so it is
   not an upper bound of M. :func:`inertia_bounds` reports it beside the true extreme eigenvalues.
 * The left inequality of (29) must read (1/2) k_r' ||s||^2 <= V, hence (28) must use
   sqrt(2 / k_r'), not sqrt(2 / k_r''). :func:`reaching_envelope` implements the corrected bound;
   ``printed=True`` gives (28) as printed, which is already violated at t = 0.
+
+With the boundary layer sat(s_i / Delta_i) the Lyapunov argument of (31) no longer gives s = 0,
+nor does it keep the box |s_i| <= Delta_i invariant (H is not diagonal): it bounds ||s|| on a
+ball, ultimately. :func:`ultimate_bound` computes that ball; :func:`switching_amplitude_along`
+the amplitude delta T of (25) the controller used along a run.
+:func:`scaled_reaching_time_bound` evaluates (26)-(27) for the same controller written in
+rescaled coordinates r' = W r, which shows that t_max depends on the units of r.
 """
 
 from __future__ import annotations
@@ -18,9 +25,15 @@ import numpy as np
 from dualarm.arm import arm_dynamics
 from dualarm.closed_chain import chain_dynamics
 from dualarm.plant import manifold_state
-from dualarm.reduced import reduced_dynamics, transformation_jacobian
+from dualarm.reduced import (
+    joint_kinematics,
+    reduced_dynamics,
+    reduced_regressor_from_grasps,
+    transformation_jacobian,
+)
 from dualarm.scenario import Scenario, desired_motion
-from dualarm.simulate import SimResult, initial_plant_state
+from dualarm.simulate import SimResult, controller_arrays, initial_plant_state
+from dualarm.vsc import disturbance_bound_from_grasps, equivalent_velocities, uncertainty_bound
 
 __all__ = [
     "InertiaBounds",
@@ -30,6 +43,11 @@ __all__ = [
     "reaching_time_bound",
     "reaching_envelope",
     "measured_reaching_time",
+    "UltimateBound",
+    "controller_inputs",
+    "switching_amplitude_along",
+    "ultimate_bound",
+    "scaled_reaching_time_bound",
 ]
 
 METHODS = ("path", "property7", "paper")
@@ -205,8 +223,9 @@ def reaching_time_bound(
     scenario : Scenario
     method : {"path", "property7", "paper"}
         Where k_r', k_r'' come from: the eigenvalues of H over the configurations ("path",
-        default, the tightest valid bound), Property 7 with the true bounds of M ("property7",
-        valid and conservative), or Properties 4 and 7 as printed ("paper"; its k_q'' is not an
+        default: the tightest of the three, but valid only for the configurations in ``qs``),
+        Property 7 with the true bounds of M ("property7", valid and conservative), or
+        Properties 4 and 7 as printed ("paper"; its k_q'' is not an
         upper bound of M, so neither is its k_r'').
     qs : ndarray (n, 6), optional
         Configurations to take the extremes over; default :func:`path_configurations`.
@@ -257,3 +276,172 @@ def measured_reaching_time(result: SimResult, Delta: np.ndarray | None = None) -
     inside = np.all(np.abs(result.s) <= np.asarray(Delta), axis=1)
     idx = np.flatnonzero(inside)
     return float(result.t[idx[0]]) if idx.size else float("inf")
+
+
+@dataclass(frozen=True)
+class UltimateBound:
+    """The ball that the Lyapunov argument of (31) gives for the boundary-layer law.
+
+    With every sgn(s_i) of (24)-(25) replaced by sat(s_i / Delta_i) and |(Y Delta beta + F~)_i|
+    <= delta T_i (the domination step of (31)),
+
+        dV/dt <= -lambda_min(R) ||s||^2 + rho,   rho = sum_i Delta_i dT_i^2 / (4 (dT_i + eps)),
+
+    so V decreases whenever ||s||^2 > rho / lambda_min(R), and ultimately
+    ||s|| <= radius = sqrt((k_r'' / k_r') rho / lambda_min(R)) (through (29)).
+
+    Attributes
+    ----------
+    radius : float
+        Ultimate bound on ||s|| (mixed units, those of s).
+    rho : float
+        The constant of the inequality above.
+    lam_R : float
+        lambda_min(R).
+    k_lo, k_hi : float
+        k_r', k_r'' over the configurations used.
+    dT_max : ndarray (6,)
+        The largest delta T_i of (25) along the run.
+    box_radius : float
+        ||Delta||, the radius of the smallest ball around the box |s_i| <= Delta_i.
+    motion_precision : ndarray (2,)
+        radius / K_p,i: the bound on |e_x|, |e_theta| (m, rad) the ball implies, ultimately.
+    """
+
+    radius: float
+    rho: float
+    lam_R: float
+    k_lo: float
+    k_hi: float
+    dT_max: np.ndarray
+    box_radius: float
+    motion_precision: np.ndarray
+
+
+def controller_inputs(result: SimResult, k: int) -> tuple:
+    """The arguments (q, q', r_p, r_p', f_m, int e_f, r_pd, r_pd', r_pd'', f_d, lengths, geom) of
+    :func:`dualarm.vsc.control_torque` at sample ``k`` of a run, rebuilt from its samples."""
+    sc = result.scenario
+    lengths = np.ascontiguousarray(sc.system.lengths, dtype=float)
+    geom = sc.system.geom
+    q, qd = result.q[k], result.qd[k]
+    A = joint_kinematics(q, qd, lengths, geom)[3]
+    pd = A[0] @ qd[:3]  # object velocity (5), seen from robot 1
+    rpd, rpd_dot, rpd_ddot = desired_motion(
+        float(result.t[k]), sc.trajectory.vector, float(geom[2])
+    )
+    rp = result.p[k, [0, 2]]
+    return (
+        q,
+        qd,
+        rp,
+        pd[[0, 2]],
+        result.f[k],
+        result.int_ef[k],
+        rpd,
+        rpd_dot,
+        rpd_ddot,
+        result.f_des[k],
+        lengths,
+        geom,
+    )
+
+
+def switching_amplitude_along(result: SimResult) -> np.ndarray:
+    """delta T of (25) at every sampling instant of a run (N, 6), as the controller computed it.
+
+    Rebuilt from the stored samples (:func:`controller_inputs`) through the same functions the
+    law (24) uses.
+    """
+    sc = result.scenario
+    _, delta_beta, df_arm, df_obj, _, _, _, Kf, Kp, _ = controller_arrays(sc)
+    out = np.empty((len(result.t), 6))
+    for k in range(len(result.t)):
+        q, qd, rp, rp_dot, f_m, int_ef, rpd, rpd_dot, rpd_ddot, fd, lengths, geom = (
+            controller_inputs(result, k)
+        )
+        _, Jq_inv, Jqd, A, Ad = joint_kinematics(q, qd, lengths, geom)
+        ep, ep_dot = rp - rpd, rp_dot - rpd_dot
+        rd_eq, rdd_eq = equivalent_velocities(
+            int_ef, f_m - fd, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp
+        )
+        Y_r = reduced_regressor_from_grasps(
+            Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
+        )[0]
+        dfbar = disturbance_bound_from_grasps(A, geom[3], df_arm, df_obj)
+        out[k] = uncertainty_bound(Y_r, Jq_inv, delta_beta, dfbar)
+    return out
+
+
+def ultimate_bound(result: SimResult, stride: int = 10) -> UltimateBound:
+    """The ultimate bound on ||s|| of the boundary-layer law, for the states a run visits.
+
+    delta T is taken at its largest along ``result`` (:func:`switching_amplitude_along`), and
+    k_r', k_r'' over every ``stride``-th configuration of the run (:func:`inertia_bounds`), so
+    the bound holds for that run's region of the state space, not for every state. The
+    argument is the continuous-time one of (31); the sampled loop is not covered by it.
+    """
+    if not isinstance(stride, (int, np.integer)) or stride < 1:
+        raise ValueError(f"stride must be an integer >= 1, got {stride!r}")
+    sc = result.scenario
+    g = sc.gains
+    if g.switching != "sat":
+        raise ValueError(f"ultimate_bound needs switching='sat', got {g.switching!r}")
+    dT = switching_amplitude_along(result).max(axis=0)
+    b = inertia_bounds(sc, result.q[::stride])
+    lam_R = float(np.linalg.eigvalsh(g.R_matrix)[0])
+    Delta = g.Delta_vector
+    rho = float(np.sum(Delta * dT**2 / (4.0 * (dT + g.eps))))
+    radius = float(np.sqrt(b.kr_hi_path / b.kr_lo_path * rho / lam_R))
+    return UltimateBound(
+        radius=radius,
+        rho=rho,
+        lam_R=lam_R,
+        k_lo=b.kr_lo_path,
+        k_hi=b.kr_hi_path,
+        dT_max=dT,
+        box_radius=float(np.linalg.norm(Delta)),
+        motion_precision=radius / g.Kp_vector,
+    )
+
+
+def scaled_reaching_time_bound(
+    scenario: Scenario, w, qs: np.ndarray | None = None
+) -> ReachingBound:
+    """(26)-(27) for the same plant and controller written in the coordinates r' = W r.
+
+    W = diag(w), w > 0 (6,), e.g. lengths in cm instead of m: s' = W s, H' = W^-1 H W^-1, the
+    gain R' = W^-1 R W^-1 and the row gains eps / w_i (T' = W^-1 T). V = s'^T H' s' / 2 and V0
+    are the same; k_r'', lambda_min(R') and min_i eps / w_i are not, so t_max changes unless w is
+    uniform. k_r' and k_r'' come from the eigenvalues of H' over ``qs`` (default: the path).
+    """
+    w = np.asarray(w, dtype=float)
+    if w.shape != (6,) or not np.all(np.isfinite(w)) or np.any(w <= 0):
+        raise ValueError(f"w must be 6 positive finite numbers, got {w!r}")
+    if qs is None:
+        qs = path_configurations(scenario)
+    sys = scenario.system
+    winv = 1.0 / w
+    k_lo, k_hi = np.inf, 0.0
+    for q in np.atleast_2d(qs):
+        H = reduced_dynamics(q, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+        lam = np.linalg.eigvalsh(winv[:, None] * H * winv[None, :])
+        k_lo, k_hi = min(k_lo, lam[0]), max(k_hi, lam[-1])
+    g = scenario.gains
+    lam_R = float(np.linalg.eigvalsh(winv[:, None] * g.R_matrix * winv[None, :])[0])
+    c3 = 2.0 * lam_R / k_hi
+    c4 = float(np.min(g.eps * winv)) * np.sqrt(2.0 / k_hi)
+    s0, q0 = initial_switching_function(scenario)
+    H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
+    V0 = 0.5 * float(s0 @ H0 @ s0)
+    t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+    return ReachingBound(
+        t_max=float(t_max),
+        c3=float(c3),
+        c4=float(c4),
+        V0=V0,
+        k_lo=float(k_lo),
+        k_hi=float(k_hi),
+        s0=w * s0,
+        method="path, scaled",
+    )
