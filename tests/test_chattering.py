@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from dualarm import paper_scenario, simulate
-from dualarm.chattering import chattering_report, guaranteed_precision
+from dualarm.chattering import box_precision, chattering_report
 
 # sgn needs a smaller K_f than the paper's in the sampled loop (chapter 6); use it for both laws
 SC = replace(paper_scenario(), gains=replace(paper_scenario().gains, Kf=(0.005,) * 4))
@@ -32,7 +32,7 @@ def test_sat_precision_holds(runs):
     sat, _ = runs
     rep = chattering_report(sat)
     assert np.all(rep.max_error <= rep.precision)
-    assert np.allclose(guaranteed_precision(sat), [0.05 / 15, 0.03 / 15])
+    assert np.allclose(box_precision(sat), [0.05 / 15, 0.03 / 15])
 
 
 def test_measures_on_a_synthetic_signal(runs):

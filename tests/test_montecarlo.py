@@ -52,7 +52,7 @@ def test_drawn_plants_are_physical_and_inside_the_bounds():
         assert sc.uncertainty == unc
 
 
-def test_monte_carlo_keeps_the_guaranteed_precision():
+def test_monte_carlo_keeps_the_box_precision():
     res = mc.monte_carlo(seed=0)
     assert res.n_runs == 12 and res.t_final == 1.5
     assert res.n_failed == 0

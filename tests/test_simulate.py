@@ -1,6 +1,7 @@
-"""The sampled-data closed loop of Section IV, held against the guarantees of the theory.
+"""The sampled-data closed loop of Section IV, held against what the theory implies.
 
-Tolerances come from the theory, not from our own output:
+Tolerances come from the theory, not from our own output (that s stays in the box
+|s_i| <= Delta_i is itself observed, not proven: it is checked here, on the paper's run):
 
 * Boundary layer: once |s_p,i| <= Delta_i for all later t, the first-order filter
   e_p' + K_p e_p = s_p gives |e_p,i(t)| <= max(|e_p,i(t1)|, Delta_i / K_p,i) for t >= t1; after
@@ -49,7 +50,7 @@ def test_switching_function_stays_in_boundary_layer(paper_run):
     assert np.all(np.abs(r.s[after]) <= Delta)
 
 
-def test_position_error_inside_guaranteed_precision(paper_run):
+def test_position_error_inside_box_precision(paper_run):
     r = paper_run
     g = r.scenario.gains
     precision = g.Delta_vector[4:] / g.Kp_vector  # (3.33 mm, 2 mrad)

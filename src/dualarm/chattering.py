@@ -1,8 +1,10 @@
 """Chattering measures and the precision of the boundary layer (Section III, end; Figs. 7-8).
 
 The paper replaces sgn(s_i) by sat(s_i / Delta_i) to remove chattering and says the response then
-stays "within a guaranteed precision". These functions measure both on a
-:class:`~dualarm.simulate.SimResult`.
+stays "within a guaranteed precision". The precision the box |s_i| <= Delta_i implies is
+:func:`box_precision`; that s stays in the box is observed in the simulations, not proven (the
+Lyapunov argument only gives the coarser ball of :func:`dualarm.bounds.ultimate_bound`). These
+functions measure chattering and precision on a :class:`~dualarm.simulate.SimResult`.
 """
 
 from __future__ import annotations
@@ -13,10 +15,10 @@ import numpy as np
 
 from dualarm.simulate import SimResult
 
-__all__ = ["ChatteringReport", "chattering_report", "guaranteed_precision"]
+__all__ = ["ChatteringReport", "chattering_report", "box_precision"]
 
 
-def guaranteed_precision(result: SimResult) -> np.ndarray:
+def box_precision(result: SimResult) -> np.ndarray:
     """Delta_i / K_p,i for (x, theta): the bound on |e_p,i| that |s_p,i| <= Delta_i implies.
 
     From s_p = e_p' + K_p e_p: e_p is s_p filtered by a first-order lag with unit DC gain over
@@ -43,7 +45,7 @@ class ChatteringReport:
     max_error : ndarray (2,)
         max |e_x| (m) and max |e_theta| (rad).
     precision : ndarray (2,)
-        :func:`guaranteed_precision` (the sgn law has none: NaN).
+        The box precision :func:`box_precision` (the sgn law has none: NaN).
     t_from : float
         Start of the measurement window, s.
     """
@@ -67,7 +69,7 @@ def chattering_report(result: SimResult, t_from: float = 1.0) -> ChatteringRepor
     rough = np.sqrt(np.mean(np.diff(tau, n=2, axis=0) ** 2, axis=0))
     flips = (np.diff(np.sign(s), axis=0) != 0).sum(axis=0) / duration
     sat = result.scenario.gains.switching == "sat"
-    prec = guaranteed_precision(result) if sat else np.full(2, np.nan)
+    prec = box_precision(result) if sat else np.full(2, np.nan)
     return ChatteringReport(
         total_variation=tv,
         roughness=rough,

@@ -1,5 +1,5 @@
 """Uses of the batch simulation: the reaching time over a gain grid, and a Monte Carlo of the
-guaranteed precision under parameter and disturbance uncertainty.
+box precision of the boundary layer under parameter and disturbance uncertainty.
 
 * :func:`reaching_time_grid`: the measured reaching time (first instant with every
   |s_i| <= Delta_i, :func:`dualarm.bounds.measured_reaching_time`) against the bound t_max of
@@ -7,7 +7,7 @@ guaranteed precision under parameter and disturbance uncertainty.
   lambda_min(R) takes the grid values and the ratios between its entries stay those of the paper.
 * :func:`monte_carlo`: runs whose TRUE plant lies anywhere inside what the controller assumes,
   beta in beta_hat +- delta_beta (7) and |f~| within its bounds, and the fraction of them that
-  keep the precision Theorem 1 guarantees with the boundary layer: |e_x| <= Delta_x / K_p,x and
+  keep the precision the box |s_i| <= Delta_i implies: |e_x| <= Delta_x / K_p,x and
   |e_theta| <= Delta_theta / K_p,theta once the transient is over (after ``t_after`` = 1 s).
 
 How the true parameters are drawn (:func:`draw_scenario`): not beta directly (a beta drawn
@@ -196,7 +196,7 @@ def draw_scenario(rng: np.random.Generator, base: Scenario | None = None) -> Sce
 
 def precision_ratio(result: SimResult, t_after: float = 1.0) -> float:
     """max over t >= t_after of max(|e_x| / (Delta_x / K_p,x), |e_theta| / (Delta_theta /
-    K_p,theta)): <= 1 means the guaranteed precision is kept; inf for a run that stopped early."""
+    K_p,theta)): <= 1 means the box precision is kept; inf for a run that stopped early."""
     if not result.success:
         return float("inf")
     g = result.scenario.gains
@@ -255,7 +255,7 @@ def monte_carlo(
     base: Scenario | None = None,
     chunk: int = 32,
 ) -> MonteCarloResult:
-    """Monte Carlo of the guaranteed precision: ``n_runs`` drawn plants, in batches of ``chunk``.
+    """Monte Carlo of the box precision: ``n_runs`` drawn plants, in batches of ``chunk``.
 
     Parameters
     ----------

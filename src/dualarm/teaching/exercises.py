@@ -597,7 +597,7 @@ def check_ch6_t_max_doubled_R(answer) -> CheckResult:
 
 
 def check_ch8_precision(precision_mm, kp_for_1mm) -> CheckResult:
-    """Exercise 8.1: the guaranteed precision Delta_x / K_p,x in mm for the paper's gains, and the
+    """Exercise 8.1: the box precision Delta_x / K_p,x in mm for the paper's gains, and the
     K_p,x (1/s) that gives 1 mm with the same layer. Tolerance 1 % relative."""
     p = _as_float(precision_mm, "a number: the precision in mm")
     if isinstance(p, CheckResult):
@@ -649,7 +649,7 @@ def check_ch8_settling(answer, t1: float = 0.05) -> CheckResult:
 
 
 def check_ch9_margin(answer, mc) -> CheckResult:
-    """Exercise 9.1: the margin 1 - max ratio of a Monte Carlo (the fraction of the guaranteed
+    """Exercise 9.1: the margin 1 - max ratio of a Monte Carlo (the fraction of the box
     precision that the worst plant leaves unused). Tolerance 1e-3 absolute."""
     m = _as_float(answer, "a number between 0 and 1")
     if isinstance(m, CheckResult):
@@ -659,7 +659,7 @@ def check_ch9_margin(answer, mc) -> CheckResult:
         return CheckResult(
             True,
             f"margin {expected:.3f}: the worst plant uses "
-            f"{mc.worst_ratio:.1%} of the guaranteed precision.",
+            f"{mc.worst_ratio:.1%} of the box precision.",
         )
     if isclose(m, mc.worst_ratio, abs_tol=1e-3):
         return CheckResult(

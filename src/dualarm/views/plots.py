@@ -51,7 +51,7 @@ def _finish(fig: Figure, result: SimResult, title: str) -> Figure:
     return fig
 
 
-def _guaranteed_precision(result: SimResult) -> np.ndarray:
+def _box_precision(result: SimResult) -> np.ndarray:
     g = result.scenario.gains
     return g.Delta_vector[4:] / g.Kp_vector
 
@@ -59,13 +59,13 @@ def _guaranteed_precision(result: SimResult) -> np.ndarray:
 def fig3_tracking_error(result: SimResult, show_precision: bool = True) -> Figure:
     """Fig. 3: tracking errors e_x = x - x_d (mm) and e_theta = theta - theta_d (mrad).
 
-    With ``show_precision`` the guaranteed precision Delta_i / K_p,i of the boundary layer
+    With ``show_precision`` the box precision Delta_i / K_p,i of the boundary layer
     (|s_p,i| <= Delta_i implies |e_p,i| <= Delta_i / K_p,i once the transient has died out)
     is drawn.
     """
     fig, (ax1, ax2) = _figure(2)
     e = result.e_p * 1e3
-    bound = _guaranteed_precision(result) * 1e3
+    bound = _box_precision(result) * 1e3
     for ax, k, lab, unit in (
         (ax1, 0, r"$e_x = x - x_d$", "mm"),
         (ax2, 1, r"$e_\theta = \theta - \theta_d$", "mrad"),
@@ -222,13 +222,13 @@ def reaching_phase(result: SimResult, bound: ReachingBound, t_reach: float | Non
 def precision_histogram(mc) -> Figure:
     """Histogram of the precision ratio of a Monte Carlo (:func:`dualarm.montecarlo.monte_carlo`).
 
-    The ratio is max |e_p,i| / (Delta_i / K_p,i) after the transient: <= 1 keeps the guaranteed
+    The ratio is max |e_p,i| / (Delta_i / K_p,i) after the transient: <= 1 keeps the box
     precision of the boundary layer.
     """
     fig, (ax,) = _figure(1, height=3.2)
     finite = mc.ratio[np.isfinite(mc.ratio)]
     ax.hist(finite, bins=30, color=style.ROLE["actual"], alpha=0.85)
-    ax.axvline(1.0, color=style.ROLE["bound"], ls="--", label="guaranteed precision")
+    ax.axvline(1.0, color=style.ROLE["bound"], ls="--", label="box precision")
     ax.set_xlabel(r"$\max_i |e_{p,i}| \,/\, (\Delta_i / K_{p,i})$ after the transient [-]")
     ax.set_ylabel("runs")
     ax.legend(loc="upper left")

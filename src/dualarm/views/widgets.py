@@ -341,7 +341,8 @@ def explorer_update(
     )
     note = " (s(0) = 0: no reaching phase)" if out.t_max == 0.0 else ""
     out.message = (
-        f"{head}; t_max (26) = {out.t_max:.3f} s{note}; measured reaching time {reach}{tail}"
+        f"{head}; t_max (26) = {out.t_max:.3f} s{note}; measured reaching time {reach}"
+        f" (first entry into |s_i| ≤ Δ_i; that s stays there is observed, not proven){tail}"
     )
     if draw and len(result.t) > 1:
         out.figure = dashboard(result, out.t_max, out.t_reach)
@@ -795,7 +796,9 @@ def reaching_update(
     head = "completed" if result.success else f"DIVERGED: {result.message}"
     message = (
         f"{head}; λ_min(R) = {lam_r:.4g}, ε = {g.eps:.3g}, Δ × {values.get('Delta_scale', 1.0):.3g}"
-        f": measured reaching time {reach}, t_max (26) = {bound.t_max:.3f} s; "
+        f": measured reaching time {reach} (first entry into |s_i| ≤ Δ_i; "
+        "that s stays there is observed, not proven), "
+        f"t_max (26) = {bound.t_max:.3f} s; "
         f"max ‖s‖ / envelope (28) = {ratio:.3f} (≤ 1: the envelope holds)"
     )
     out = ReachingOutput(
