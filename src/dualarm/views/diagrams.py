@@ -1,4 +1,9 @@
-"""The paper's Fig. 2 redrawn from the model: one three-link arm with its joint angles.
+"""Drawings of the model: one arm (the paper's Fig. 2), the sampled loop, the object's free body.
+
+:func:`draw_sampled_loop` is the block diagram of the closed loop the book simulates (plant,
+force sensor, zero-order hold, controller, and the force loop that "+ B f" closes);
+:func:`draw_free_body` the object with the grasp wrenches F_1, F_2, its weight and the contact
+force F_c, computed by :func:`object_wrenches` from (11).
 
 :func:`draw_arm` draws robot ``i`` at the joint angles ``qi`` with every quantity of Section IV
 that describes it: the base frame x_i y_i, the relative joint angles q_i1, q_i2, q_i3 (each
@@ -16,6 +21,8 @@ drawing.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from matplotlib import patches
 from matplotlib import pyplot as plt
@@ -24,10 +31,19 @@ from matplotlib.figure import Figure
 
 from dualarm import _validate
 from dualarm.arm import joint_positions
-from dualarm.params import ArmParams
+from dualarm.closed_chain import object_dynamics, surface_jacobian
+from dualarm.params import ArmParams, System
 from dualarm.views import style
 
-__all__ = ["draw_arm", "drawn_points"]
+__all__ = [
+    "draw_arm",
+    "drawn_points",
+    "SAMPLED_LOOP_BLOCKS",
+    "draw_sampled_loop",
+    "ObjectWrenches",
+    "object_wrenches",
+    "draw_free_body",
+]
 
 _FRAME = 0.22  # length of the frame arrows [m]
 _ARC = (0.4, 0.26, 0.2, 0.3)  # arc radii of q_i1, q_i2, q_i3, theta_ei [m]
@@ -244,4 +260,217 @@ def draw_arm(
             ax.set(xlabel="$X - d_2$ [m] (world frame, from robot 2's base)", ylabel="$Y$ [m]")
         if title:
             ax.set_title(title)
+    return fig
+
+
+#: The blocks of :func:`draw_sampled_loop`: name -> (label, centre (x, y) in axes units).
+SAMPLED_LOOP_BLOCKS: dict[str, tuple[str, tuple[float, float]]] = {
+    "reference": ("desired\n$r_{pd}(t),\\ f_d(t)$", (0.09, 0.62)),
+    "controller": ("controller (33)\n$\\tau_k = \\tau(q, \\dot q, f_m, \\int e_f)$", (0.33, 0.62)),
+    "zoh": ("zero-order hold\n$T_s$", (0.57, 0.62)),
+    "plant": ("plant (12)\n$q, \\dot q;\\ f$ algebraic in $\\tau$", (0.83, 0.62)),
+    "force_sensor": ("force sensor\n$f_m = f(t_k^-)$", (0.57, 0.22)),
+    "joint_sensors": ("joint sensors\n$q(t_k), \\dot q(t_k)$", (0.83, 0.22)),
+}
+
+
+def _block(ax: Axes, name: str, color: str) -> None:
+    label, (x, y) = SAMPLED_LOOP_BLOCKS[name]
+    ax.text(
+        x,
+        y,
+        label,
+        ha="center",
+        va="center",
+        fontsize=9,
+        gid=name,
+        bbox={"boxstyle": "round,pad=0.5", "facecolor": "white", "edgecolor": color, "lw": 1.6},
+        zorder=3,
+    )
+
+
+def _link(ax: Axes, a, b, color: str, text: str = "", style_: str = "-|>", rad: float = 0.0):
+    ax.annotate(
+        "",
+        xy=b,
+        xytext=a,
+        arrowprops={
+            "arrowstyle": style_,
+            "color": color,
+            "lw": 1.5,
+            "shrinkA": 0,
+            "shrinkB": 0,
+            "connectionstyle": f"arc3,rad={rad}",
+        },
+        zorder=2,
+    )
+    if text:
+        mid = 0.5 * (np.asarray(a) + np.asarray(b))
+        ax.text(*mid, text, fontsize=8.5, color=color, ha="center", va="bottom", zorder=4)
+
+
+def draw_sampled_loop(ax: Axes | None = None) -> Figure:
+    """Block diagram of the sampled closed loop of the book (chapter 6).
+
+    The controller evaluates (33) at each t_k from the sampled joint states and the force the
+    sensor measured (the force the previous torque produced); a zero-order hold applies the
+    torque for T_s. The measured force enters the law twice, in "+ B f" and in e_f = f_m - f_d:
+    that is the force loop (highlighted), closed through the plant, in which f depends
+    algebraically on tau.
+    """
+    with style.context():
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(9.0, 3.6))
+        else:
+            fig = ax.figure
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1)
+        ax.axis("off")
+        world, force = style.ROLE["world"], style.ROLE["highlight"]
+        for name in SAMPLED_LOOP_BLOCKS:
+            _block(ax, name, force if name == "force_sensor" else world)
+        y = 0.62
+        _link(ax, (0.15, y), (0.22, y), world)
+        _link(ax, (0.445, y), (0.49, y), world, r"$\tau_k$")
+        _link(ax, (0.65, y), (0.72, y), world, r"$\tau(t)$")
+        # plant -> sensors (down), sensors -> controller (back, below)
+        _link(ax, (0.86, 0.53), (0.86, 0.31), world, "")
+        ax.text(0.875, 0.42, r"$q, \dot q$", fontsize=8.5, color=world, ha="left")
+        _link(ax, (0.80, 0.53), (0.62, 0.31), force, "")
+        ax.text(0.74, 0.40, r"$f$", fontsize=9, color=force, ha="left")
+        ax.plot([0.83, 0.83, 0.40], [0.15, 0.06, 0.06], color=world, lw=1.5, zorder=2)
+        _link(ax, (0.40, 0.06), (0.40, 0.53), world)
+        _link(ax, (0.50, 0.22), (0.30, 0.53), force, "", rad=0.2)
+        ax.text(
+            0.25,
+            0.30,
+            "force loop:\n$+Bf_m$ and $e_f = f_m - f_d$ in $\\ddot r_{eq}$",
+            fontsize=8.5,
+            color=force,
+            ha="center",
+        )
+        ax.set_title("The sampled loop: sample at $t_k$, compute, hold for $T_s$", fontsize=10)
+    return fig
+
+
+@dataclass(frozen=True)
+class ObjectWrenches:
+    """The wrenches on the object, world coordinates (N, N, N m), from (11).
+
+    Attributes
+    ----------
+    F1, F2 : ndarray (3,)
+        What the hands apply (grasp wrenches of (2)).
+    Fc : ndarray (3,)
+        J_c^T f_n, the force the object exerts on the surface (9); the surface pushes with -F_c.
+    weight : ndarray (3,)
+        -G_0 = [0, -m_0 g, 0].
+    f_int : ndarray (3,)
+        (1 - alpha) F_1 - alpha F_2 (10).
+    p : ndarray (3,)
+        The object pose.
+    """
+
+    F1: np.ndarray
+    F2: np.ndarray
+    Fc: np.ndarray
+    weight: np.ndarray
+    f_int: np.ndarray
+    p: np.ndarray
+
+
+def object_wrenches(
+    p, f, system: System | None = None, pdd=None, disturbance=None
+) -> ObjectWrenches:
+    """F_1, F_2 from (11) for the object at pose ``p`` under f = [f_int; f_n] (4,).
+
+    F_1 = alpha W + f_int, F_2 = (1 - alpha) W - f_int, W = M_0 pdd + G_0 + F_c + f~_0, with
+    pdd (default 0, a quasi-static pose) and the object disturbance f~_0 (default 0).
+    """
+    system = System() if system is None else system
+    p = _validate.array(p, "p", (3,))
+    f = _validate.array(f, "f", (4,))
+    pdd = np.zeros(3) if pdd is None else _validate.array(pdd, "pdd", (3,))
+    dist = np.zeros(3) if disturbance is None else _validate.array(disturbance, "disturbance", (3,))
+    geom = system.geom
+    M0, G0 = object_dynamics(system.beta[:2], geom[4])
+    Fc = surface_jacobian(p) * f[3]
+    W = M0 @ pdd + G0 + Fc + dist
+    alpha = float(geom[3])
+    return ObjectWrenches(
+        F1=alpha * W + f[:3],
+        F2=(1 - alpha) * W - f[:3],
+        Fc=Fc,
+        weight=-G0,
+        f_int=f[:3].copy(),
+        p=p,
+    )
+
+
+def draw_free_body(
+    wrenches: ObjectWrenches, ax: Axes | None = None, scale: float = 0.004
+) -> Figure:
+    """Free-body diagram of the object: the grasp forces F_1, F_2 (at the object, from each
+    hand), its weight and the surface reaction -F_c, as arrows of ``scale`` m per N; the
+    moments m_1z, m_2z are written beside the hands. The circle's tangent is drawn for reference.
+    """
+    w = wrenches
+    with style.context():
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(5.6, 4.6))
+        else:
+            fig = ax.figure
+        c = w.p[:2]
+        ax.add_patch(patches.Circle(c, 0.03, color=style.ROLE["object"], zorder=4))
+        n = c / np.linalg.norm(c)
+        tangent = np.array([-n[1], n[0]])
+        ax.plot(
+            *np.array([c - 0.35 * tangent, c + 0.35 * tangent]).T,
+            color=style.ROLE["surface"],
+            lw=1.0,
+            ls=":",
+            zorder=1,
+        )
+        arrows = (
+            (w.F1, "$F_1$", style.ROLE["robot1"]),
+            (w.F2, "$F_2$", style.ROLE["robot2"]),
+            (w.weight, "$-G_0$ (weight)", style.ROLE["world"]),
+            (-w.Fc, "$-F_c$ (surface)", style.ROLE["surface"]),
+        )
+        # Both hands act at the grasp point; F_1 and F_2 are drawn from points 4 cm apart so
+        # that equal grasp forces stay visible.
+        starts = (c - [0.04, 0.0], c + [0.04, 0.0], c, c)
+        for (F, text, color), o in zip(arrows, starts, strict=True):
+            d = scale * F[:2]
+            ax.annotate(
+                "",
+                xy=o + d,
+                xytext=o,
+                arrowprops={
+                    "arrowstyle": "-|>",
+                    "color": color,
+                    "lw": 2.0,
+                    "shrinkA": 0,
+                    "shrinkB": 0,
+                },
+                zorder=5,
+            )
+            ha = {"$F_1$": "right", "$F_2$": "left"}.get(text, "center")
+            ax.text(*(o + 1.12 * d), text, color=color, ha=ha, va="center", fontsize=10)
+        ax.text(
+            0.02,
+            0.97,
+            f"$m_{{1z}}$ = {w.F1[2]:.2f} N m, $m_{{2z}}$ = {w.F2[2]:.2f} N m, "
+            f"$f_{{int}}$ = [{w.f_int[0]:.1f}, {w.f_int[1]:.1f}, {w.f_int[2]:.2f}]",
+            transform=ax.transAxes,
+            fontsize=8.5,
+            va="top",
+        )
+        ax.set_aspect("equal")
+        ax.set_xlabel("$X$ [m]")
+        ax.set_ylabel("$Y$ [m]")
+        ax.set_title(f"Forces on the object ({scale * 1e3:g} mm per N)", fontsize=10)
+        span = max(0.45, 1.25 * scale * max(np.linalg.norm(F[:2]) for F, _, _ in arrows))
+        ax.set_xlim(c[0] - span, c[0] + span)
+        ax.set_ylim(c[1] - span, c[1] + span)
     return fig
