@@ -89,6 +89,11 @@ sphinx:
       - vendor_assets
       - paper_eqnums
       - nbclient_wakeup
+      # Theorem, property, assumption, remark and proof blocks (prf:theorem, prf:proof, ...).
+      - sphinx_proof
+    # The paper's numbers are in the titles (":nonumber:" on every block), so the title reads
+    # "Property 5 (...)" rather than "Property (5 ...)"; see CONTRIBUTING.md.
+    proof_title_format: "%t"
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.

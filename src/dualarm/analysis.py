@@ -257,7 +257,7 @@ class PathSpectra:
         sigma_min, sigma_max of J_q (17).
     cond_factors : ndarray (N, 3)
         cond(A_1), cond(A_2) and cond(S) of the factorisation J_q = S blockdiag(A_1, A_2)
-        (see :func:`jq_factors`).
+        (the book writes E for S; see :func:`jq_factors`).
     """
 
     t: np.ndarray

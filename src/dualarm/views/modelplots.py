@@ -226,8 +226,11 @@ def property7_along_path(spectra, ib) -> Figure:
 
 
 def condition_along_path(spectra, path) -> Figure:
-    """cond(J_q) and its factors cond(A_1), cond(A_2), cond(S) along the path (chapter 4)."""
-    names = ((r"$\kappa(A_1)$", "robot1"), (r"$\kappa(A_2)$", "robot2"), (r"$\kappa(S)$", "object"))
+    """cond(J_q) and its factors cond(A_1), cond(A_2), cond(E) along the path (chapter 4).
+
+    E is the object factor of J_q, the field ``S`` of :func:`dualarm.analysis.jq_factors`.
+    """
+    names = ((r"$\kappa(A_1)$", "robot1"), (r"$\kappa(A_2)$", "robot2"), (r"$\kappa(E)$", "object"))
     with style.context():
         fig, ax = plt.subplots(figsize=(7, 3.4))
         ax.plot(
@@ -261,7 +264,7 @@ def condition_on_circle(cond, task_range=(-0.5, 0.5)) -> Figure:
         for vals, name, key in (
             (cond.arm1, r"$\kappa(A_1)$", "robot1"),
             (cond.arm2, r"$\kappa(A_2)$", "robot2"),
-            (cond.S, r"$\kappa(S)$", "object"),
+            (cond.S, r"$\kappa(E)$", "object"),
         ):
             ax.semilogy(cond.x, vals, "--", color=style.ROLE[key], label=name)
         ax.set(

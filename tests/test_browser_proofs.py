@@ -1,0 +1,55 @@
+"""Browser test of the theorem environments (sphinx-proof) in the built book, offline.
+
+Theorem 1 is stated in the VSC chapter (book/06_vsc_law.md) with the paper's number in its
+title; the reaching-time chapter (book/07_reaching_time.md) refers to it, and the reference
+must be a link to the theorem's anchor on the other page. The properties keep the paper's
+numbers too (Property 5 in the closed-chain chapter, with its proof).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+pytestmark = [pytest.mark.book, pytest.mark.browser]
+
+THEOREM_PAGE = "book/06_vsc_law.html"
+CITING_PAGE = "book/07_reaching_time.html"
+
+
+def _open(offline_page, built_html, book_url, page: str):
+    assert (built_html / page).exists(), f"the book build has no {page}"
+    return offline_page(f"{book_url.rstrip('/')}/{page}")
+
+
+def test_theorem_1_is_rendered_numbered_with_its_anchor(offline_page, built_html, book_url):
+    with _open(offline_page, built_html, book_url, THEOREM_PAGE) as page:
+        box = page.locator("div.proof.theorem").first
+        box.wait_for(state="visible", timeout=30_000)
+        title = box.locator("p.admonition-title").first.inner_text()
+        assert title.startswith("Theorem 1"), title
+        assert page.locator("#thm-1").count() == 1
+        assert "reached at a time" in box.inner_text()
+        assert page.outside == []
+
+
+def test_reference_from_another_chapter_links_to_theorem_1(offline_page, built_html, book_url):
+    with _open(offline_page, built_html, book_url, CITING_PAGE) as page:
+        links = page.locator("a[href$='06_vsc_law.html#thm-1']")
+        links.first.wait_for(state="attached", timeout=30_000)
+        assert "Theorem 1" in links.first.inner_text()
+        links.first.click()
+        page.wait_for_url("**/06_vsc_law.html#thm-1", timeout=10_000)
+        target = page.locator("#thm-1")
+        assert target.count() == 1 and target.is_visible()
+        assert page.outside == []
+
+
+def test_properties_keep_the_paper_numbers_and_property_5_has_a_proof(
+    offline_page, built_html, book_url
+):
+    with _open(offline_page, built_html, book_url, "book/03_closed_chain.html") as page:
+        titles = page.locator("div.proof.property p.admonition-title").all_inner_texts()
+        assert [t.split(" (")[0] for t in titles] == ["Property 4", "Property 5", "Property 6"]
+        proof = page.locator("div.proof:has-text('of Property 5')")
+        assert proof.count() >= 1
+        assert page.outside == []
