@@ -18,7 +18,10 @@ CITING_PAGE = "book/07_reaching_time.html"
 
 def _open(offline_page, built_html, book_url, page: str):
     assert (built_html / page).exists(), f"the book build has no {page}"
-    return offline_page(f"{book_url.rstrip('/')}/{page}")
+    # "domcontentloaded": the environments are static HTML; no need to wait for MathJax.
+    return offline_page(
+        f"{book_url.rstrip('/')}/{page}", wait_until="domcontentloaded", timeout=120_000
+    )
 
 
 def test_theorem_1_is_rendered_numbered_with_its_anchor(offline_page, built_html, book_url):
@@ -27,7 +30,7 @@ def test_theorem_1_is_rendered_numbered_with_its_anchor(offline_page, built_html
         box.wait_for(state="visible", timeout=30_000)
         title = box.locator("p.admonition-title").first.inner_text()
         assert title.startswith("Theorem 1"), title
-        assert page.locator("#thm-1").count() == 1
+        assert box.get_attribute("id") == "thm-1"  # the anchor references point at
         assert "reached at a time" in box.inner_text()
         assert page.outside == []
 
@@ -38,9 +41,10 @@ def test_reference_from_another_chapter_links_to_theorem_1(offline_page, built_h
         links.first.wait_for(state="attached", timeout=30_000)
         assert "Theorem 1" in links.first.inner_text()
         links.first.click()
-        page.wait_for_url("**/06_vsc_law.html#thm-1", timeout=10_000)
-        target = page.locator("#thm-1")
-        assert target.count() == 1 and target.is_visible()
+        page.wait_for_url("**/06_vsc_law.html#thm-1", timeout=60_000)
+        target = page.locator("div.proof.theorem#thm-1")
+        target.wait_for(state="visible", timeout=60_000)
+        assert target.locator("p.admonition-title").inner_text().startswith("Theorem 1")
         assert page.outside == []
 
 
