@@ -232,12 +232,12 @@ def test_t_max_doubled_R():
     assert not ex.check_t_max_doubled_R("soon")
 
 
-def test_guaranteed_precision():
+def test_box_precision():
 
-    assert ex.check_guaranteed_precision(0.05 / 15 * 1e3, 50.0)
-    assert not ex.check_guaranteed_precision(0.05 / 15, 50.0)  # metres
-    assert not ex.check_guaranteed_precision(0.03 / 15 * 1e3, 50.0)  # Delta_theta
-    assert not ex.check_guaranteed_precision(3.333, 30.0)
+    assert ex.check_box_precision(0.05 / 15 * 1e3, 50.0)
+    assert not ex.check_box_precision(0.05 / 15, 50.0)  # metres
+    assert not ex.check_box_precision(0.03 / 15 * 1e3, 50.0)  # Delta_theta
+    assert not ex.check_box_precision(3.333, 30.0)
 
 
 def test_settling_time():

@@ -44,7 +44,7 @@ __all__ = [
     "check_property4_ratio",
     "check_kf_limit",
     "check_t_max_doubled_R",
-    "check_guaranteed_precision",
+    "check_box_precision",
     "check_settling_time",
     "check_monte_carlo_margin",
     "check_contact_force_error",
@@ -584,8 +584,8 @@ def check_t_max_doubled_R(answer) -> CheckResult:
     )
 
 
-def check_guaranteed_precision(precision_mm, kp_for_1mm) -> CheckResult:
-    """The guaranteed precision Delta_x / K_p,x in mm for the paper's gains, and the
+def check_box_precision(precision_mm, kp_for_1mm) -> CheckResult:
+    """The box precision Delta_x / K_p,x in mm for the paper's gains, and the
     K_p,x (1/s) that gives 1 mm with the same layer. Tolerance 1 % relative."""
     p = _as_float(precision_mm, "a number: the precision in mm")
     if isinstance(p, CheckResult):
@@ -633,7 +633,7 @@ def check_settling_time(answer, t1: float = 0.05) -> CheckResult:
 
 
 def check_monte_carlo_margin(answer, mc) -> CheckResult:
-    """The margin 1 - max ratio of a Monte Carlo (the fraction of the guaranteed
+    """The margin 1 - max ratio of a Monte Carlo (the fraction of the box
     precision that the worst plant leaves unused). Tolerance 1e-3 absolute."""
     m = _as_float(answer, "a number between 0 and 1")
     if isinstance(m, CheckResult):
@@ -643,7 +643,7 @@ def check_monte_carlo_margin(answer, mc) -> CheckResult:
         return CheckResult(
             True,
             f"margin {expected:.3f}: the worst plant uses "
-            f"{mc.worst_ratio:.1%} of the guaranteed precision.",
+            f"{mc.worst_ratio:.1%} of the box precision.",
         )
     if isclose(m, mc.worst_ratio, abs_tol=1e-3):
         return CheckResult(
