@@ -72,6 +72,8 @@ sphinx:
     paper_eqnums: tools/
     # tools/nbclient_wakeup.py: a cell must not stall until its timeout on a missed wake-up.
     nbclient_wakeup: tools/
+    # tools/quiet_progress.py: DUALARM_PROGRESS=0 for the kernels, so no progress bar in a page.
+    quiet_progress: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -89,6 +91,7 @@ sphinx:
       - vendor_assets
       - paper_eqnums
       - nbclient_wakeup
+      - quiet_progress
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.

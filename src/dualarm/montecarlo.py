@@ -33,10 +33,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from dualarm import _validate
 from dualarm.bounds import measured_reaching_time, reaching_time_bound
 from dualarm.params import PAPER_LINKS, ArmParams, Disturbances, Link, ObjectParams, arm_beta
 from dualarm.scenario import Scenario, paper_scenario
-from dualarm.simulate import SimResult, simulate_batch
+from dualarm.simulate import SimResult, check_executor, map_chunks, simulate_batch
 
 __all__ = [
     "QUICK_ENV",
@@ -47,6 +48,8 @@ __all__ = [
     "MonteCarloResult",
     "precision_ratio",
     "monte_carlo",
+    "chunk_summary",
+    "MAX_RUNS",
 ]
 
 #: Environment variable selecting the small defaults (used by the tests).
@@ -247,6 +250,36 @@ class MonteCarloResult:
     seed: int
 
 
+#: Most runs :func:`monte_carlo` takes (each drawn scenario is held in memory until the end).
+MAX_RUNS = 1_000_000
+
+
+def chunk_summary(scenarios: list, t_final: float, t_after: float):
+    """The unit of work of :func:`monte_carlo`: one :func:`dualarm.simulate_batch` call, reduced
+    to what the study keeps, so that only a few numbers per run travel back from an executor.
+
+    Returns
+    -------
+    ratio : ndarray (len(scenarios),)
+        :func:`precision_ratio` of each run.
+    worst_error : ndarray (2,)
+        max |e_x|, max |e_theta| after ``t_after`` over the runs that completed.
+    n_failed : int
+        Runs that stopped early.
+    """
+    ratio = np.empty(len(scenarios))
+    worst_err = np.zeros(2)
+    n_failed = 0
+    for j, r in enumerate(simulate_batch(scenarios, t_final)):
+        ratio[j] = precision_ratio(r, t_after)
+        if r.success:
+            late = r.t >= t_after
+            worst_err = np.maximum(worst_err, np.max(np.abs(r.e_p[late]), axis=0))
+        else:
+            n_failed += 1
+    return ratio, worst_err, n_failed
+
+
 def monte_carlo(
     n_runs: int | None = None,
     seed: int = 0,
@@ -254,6 +287,8 @@ def monte_carlo(
     t_after: float = 1.0,
     base: Scenario | None = None,
     chunk: int = 32,
+    executor=None,
+    progress=None,
 ) -> MonteCarloResult:
     """Monte Carlo of the guaranteed precision: ``n_runs`` drawn plants, in batches of ``chunk``.
 
@@ -272,29 +307,37 @@ def monte_carlo(
     chunk : int
         Runs per :func:`dualarm.simulate_batch` call (bounds the memory: 32 runs of 8 s hold
         90 MB of results).
+    executor : concurrent.futures.Executor, optional
+        Runs the chunks (:func:`chunk_summary`), e.g. a ``ProcessPoolExecutor`` or a dask
+        ``client.get_executor()``; the result is the in-process one, bit for bit.
+    progress : callable, optional
+        ``progress(done, total)`` after each chunk, with the number of runs done so far.
     """
     quick = quick_mode()
     if n_runs is None:
         n_runs = 12 if quick else 500
     if t_final is None:
         t_final = 1.5 if quick else 8.0
-    if n_runs < 1:
-        raise ValueError(f"n_runs must be >= 1, got {n_runs}")
+    if isinstance(n_runs, bool) or not isinstance(n_runs, (int, np.integer)):
+        raise TypeError(f"n_runs must be an integer in [1, {MAX_RUNS}], got {n_runs!r}")
+    if not 1 <= n_runs <= MAX_RUNS:
+        raise ValueError(f"n_runs must be an integer in [1, {MAX_RUNS}], got {n_runs}")
+    if chunk is None:
+        raise ValueError("chunk must be an integer >= 1 (runs per call), got None")
+    chunk = check_executor(executor, progress, chunk)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
+    t_after = _validate.real(t_after, "t_after", lo=0.0)
+    if base is not None and not isinstance(base, Scenario):
+        raise TypeError(f"base must be a dualarm Scenario or None, got {type(base).__name__}")
     base = base or paper_scenario()
     rng = np.random.default_rng(seed)
     scenarios = [draw_scenario(rng, base) for _ in range(n_runs)]
-    ratio = np.empty(n_runs)
-    worst_err = np.zeros(2)
-    n_failed = 0
-    for start in range(0, n_runs, chunk):
-        part = scenarios[start : start + chunk]
-        for j, r in enumerate(simulate_batch(part, t_final)):
-            ratio[start + j] = precision_ratio(r, t_after)
-            if r.success:
-                late = r.t >= t_after
-                worst_err = np.maximum(worst_err, np.max(np.abs(r.e_p[late]), axis=0))
-            else:
-                n_failed += 1
+    parts = [scenarios[i : i + chunk] for i in range(0, n_runs, chunk)]
+    summaries = map_chunks(chunk_summary, parts, (t_final, t_after), executor, progress)
+    ratio = np.concatenate([s[0] for s in summaries])
+    worst_err = np.max([s[1] for s in summaries], axis=0)
+    n_failed = sum(s[2] for s in summaries)
     g = base.gains
     worst = int(np.argmax(ratio))
     return MonteCarloResult(
@@ -314,9 +357,37 @@ def monte_carlo(
     )
 
 
-def main() -> None:  # pragma: no cover - a report for the command line
-    import time
+def _progress_bar(desc: str):
+    """A tqdm bar on stderr as a ``progress(done, total)`` callback, and the bar (to close)."""
+    # tqdm only here, for the command line: the library itself takes any callback
+    from tqdm import tqdm
 
+    bar = tqdm(desc=desc, unit="run", disable=os.environ.get(PROGRESS_ENV) == "0")
+
+    def progress(done: int, total: int) -> None:
+        bar.total = total
+        bar.update(done - bar.n)
+
+    return progress, bar
+
+
+#: ``DUALARM_PROGRESS=0`` turns the progress bars off (the book build sets it).
+PROGRESS_ENV = "DUALARM_PROGRESS"
+
+
+def main(argv=None) -> None:  # pragma: no cover - a report for the command line
+    # argparse, time and concurrent.futures serve the command line only
+    import argparse
+    import multiprocessing
+    import time
+    from concurrent.futures import ProcessPoolExecutor
+
+    parser = argparse.ArgumentParser(description="reaching-time grid and Monte Carlo study")
+    parser.add_argument("--runs", type=int, default=None, help="Monte Carlo runs (default 500)")
+    parser.add_argument(
+        "--workers", type=int, default=0, help="worker processes (default 0: this process)"
+    )
+    args = parser.parse_args(argv)
     t0 = time.perf_counter()
     grid = reaching_time_grid()
     print(f"reaching time over lambda_min(R) x eps ({time.perf_counter() - t0:.1f} s):")
@@ -326,7 +397,14 @@ def main() -> None:  # pragma: no cover - a report for the command line
             print(f"  {lam:6g} {e:6g}   {grid.t_reach[i, j]:10.4f}  {grid.t_max[i, j]:10.4f}")
     print(f"  all below t_max: {grid.all_below_bound}")
     t0 = time.perf_counter()
-    mc = monte_carlo()
+    progress, bar = _progress_bar("Monte Carlo")
+    if args.workers > 0:
+        spawn = multiprocessing.get_context("spawn")  # fork is unsafe with numba's threads
+        with ProcessPoolExecutor(args.workers, mp_context=spawn) as pool:
+            mc = monte_carlo(args.runs, executor=pool, progress=progress)
+    else:
+        mc = monte_carlo(args.runs, progress=progress)
+    bar.close()
     print(
         f"Monte Carlo, {mc.n_runs} runs of {mc.t_final:g} s ({time.perf_counter() - t0:.1f} s): "
         f"{100 * mc.fraction_within:.1f} % keep |e_x| <= {1e3 * mc.precision[0]:.3g} mm and "

@@ -34,6 +34,9 @@ kernel on its own inputs, so it equals the single run. ``benchmarks/`` times bot
 
 from __future__ import annotations
 
+import os
+from collections.abc import Callable
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -58,6 +61,10 @@ __all__ = [
     "ROW_LAYOUT",
     "ROW_WIDTH",
     "STOP_REASONS",
+    "MEMORY_FRACTION",
+    "output_limit_bytes",
+    "batch_chunk",
+    "map_chunks",
 ]
 
 #: Stop codes of the loop (:attr:`SimResult.status`).
@@ -509,8 +516,34 @@ def _result(out: np.ndarray, rows: int, status: int, n: int, scenario: Scenario,
     )
 
 
-def _samples(t_final, Ts: float) -> tuple[float, int]:
+#: Largest share of the machine's physical memory the output rows of one call may take.
+MEMORY_FRACTION = 0.5
+
+
+def output_limit_bytes() -> int:
+    """The largest output buffer :func:`simulate` and :func:`simulate_batch` allocate, bytes:
+    :data:`MEMORY_FRACTION` of the physical memory (``os.sysconf``; 8 GiB assumed where it is
+    not known). Each sample of each run takes ``ROW_WIDTH`` x 8 bytes."""
+    try:
+        total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (AttributeError, ValueError, OSError):
+        total = 8 << 30
+    return int(MEMORY_FRACTION * total)
+
+
+def _samples(t_final, Ts: float, runs: int = 1) -> tuple[float, int]:
+    """t_final checked, and the number of samples; refuses an output larger than the limit."""
     t_final = _validate.real(t_final, "t_final", lo=0.0, lo_open=True)
+    limit = output_limit_bytes()
+    row = ROW_WIDTH * 8 * runs  # bytes per sample of all runs
+    n_max = limit // row
+    if not t_final / Ts + 1.0 <= n_max:  # also catches t_final / Ts = inf
+        raise ValueError(
+            f"t_final = {t_final:g} s at Ts = {Ts:g} s would need {t_final / Ts + 1.0:.4g} samples"
+            f" x {runs} run(s) x {ROW_WIDTH * 8} bytes, more than {limit / 2**30:.3g} GiB "
+            f"({MEMORY_FRACTION:g} of the physical memory): allowed range "
+            f"(0, {(n_max - 1) * Ts:.6g}] s for t_final"
+        )
     return t_final, int(round(t_final / Ts)) + 1
 
 
@@ -578,36 +611,11 @@ def _stack(records):
     return type(records[0])(*fields)
 
 
-def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
-    """Simulate many scenarios together: one compiled call, the runs spread over the cores.
-
-    Every run is the same computation as :func:`simulate` (the same compiled kernel on its own
-    inputs), so each result equals the corresponding single run; the scenarios may differ in
-    anything (plant, estimates, disturbances, gains, trajectory, substeps, initial error) except
-    the control period, so that all runs share the sampling instants.
-
-    Parameters
-    ----------
-    scenarios : sequence of Scenario
-        At least one; all with the same ``Ts``.
-    t_final : float
-        Final time, s, > 0, common to all runs.
-
-    Returns
-    -------
-    list of SimResult
-        In the order of ``scenarios``. Their arrays are views into one buffer of shape
-        (len(scenarios), N, 44) (no copies: a batch of 64 paper runs of 8 s holds 180 MB).
-
-    Raises
-    ------
-    TypeError
-        If ``scenarios`` is not a sequence of Scenario objects.
-    ValueError
-        If ``scenarios`` is empty or the scenarios do not share ``Ts``, or ``t_final`` <= 0.
-    """
+def _check_scenarios(scenarios) -> list:
     if isinstance(scenarios, Scenario):
         raise TypeError("scenarios must be a sequence of Scenario objects; use simulate() for one")
+    if isinstance(scenarios, (str, bytes)):
+        raise TypeError(f"scenarios must be a sequence of Scenario objects, got {scenarios!r}")
     try:
         scenarios = list(scenarios)
     except TypeError:
@@ -626,7 +634,14 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
                 f"scenarios must share Ts (the sampling instants): scenarios[{i}].Ts = {sc.Ts} "
                 f"differs from scenarios[0].Ts = {Ts}"
             )
-    t_final, n = _samples(t_final, Ts)
+    return scenarios
+
+
+def _batch_run(scenarios: list, t_final: float, copy: bool) -> list[SimResult]:
+    """One compiled batch call over checked ``scenarios``; ``copy`` gives each result its own
+    arrays instead of views into the batch buffer."""
+    Ts = scenarios[0].Ts
+    t_final, n = _samples(t_final, Ts, len(scenarios))
     plant = _stack([plant_data(sc) for sc in scenarios])
     ctrl = _stack([controller_data(sc) for sc in scenarios])
     z0 = np.stack([initial_plant_state(sc) for sc in scenarios])
@@ -639,6 +654,121 @@ def simulate_batch(scenarios, t_final: float) -> list[SimResult]:
     status = np.zeros(nb, dtype=np.int64)
     _closed_loop_batch(z0, n, Ts, plant, ctrl, force_limit, out, rows, status)
     return [
-        _result(out[b], int(rows[b]), int(status[b]), n, sc, copy=False)
+        _result(out[b], int(rows[b]), int(status[b]), n, sc, copy=copy)
         for b, sc in enumerate(scenarios)
     ]
+
+
+def batch_chunk(scenarios: list, t_final: float) -> list[SimResult]:
+    """The unit of work :func:`simulate_batch` submits to an executor: one in-process batch of
+    ``scenarios`` whose results own their arrays (small pickles, no shared buffer)."""
+    return _batch_run(_check_scenarios(scenarios), t_final, copy=True)
+
+
+def check_executor(executor, progress, chunk) -> int | None:
+    """Check the scale-out arguments of :func:`simulate_batch`; return ``chunk`` as an int."""
+    if executor is not None and not isinstance(executor, Executor):
+        raise TypeError(
+            "executor must be a concurrent.futures.Executor (e.g. ProcessPoolExecutor or "
+            f"dask.distributed.Client.get_executor()) or None, got {type(executor).__name__}"
+        )
+    if progress is not None and not callable(progress):
+        raise TypeError(
+            f"progress must be a callable progress(done, total) or None, got {progress!r}"
+        )
+    if chunk is None:
+        return None
+    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
+        raise ValueError(f"chunk must be an integer >= 1 (runs per call) or None, got {chunk!r}")
+    return int(chunk)
+
+
+def map_chunks(
+    fn: Callable, parts: list, args: tuple, executor=None, progress=None, sizes=None
+) -> list:
+    """``[fn(part, *args) for part in parts]``, on ``executor`` when given, in order.
+
+    With an executor every part is submitted at once and the results are collected in the
+    order of ``parts``. ``progress(done, total)`` is called after each part, with ``done`` the
+    sum of ``sizes`` (default ``len(part)``) of the parts finished so far.
+    """
+    sizes = [len(p) for p in parts] if sizes is None else list(sizes)
+    total, done, out = sum(sizes), 0, []
+    if executor is None:
+        results = (fn(part, *args) for part in parts)
+    else:
+        futures = [executor.submit(fn, part, *args) for part in parts]
+        results = (f.result() for f in futures)
+    for size, result in zip(sizes, results, strict=True):
+        out.append(result)
+        done += size
+        if progress is not None:
+            progress(done, total)
+    return out
+
+
+#: Runs per chunk when :func:`simulate_batch` gets an executor or a progress callback but no
+#: ``chunk``.
+DEFAULT_CHUNK = 16
+
+
+def simulate_batch(
+    scenarios,
+    t_final: float,
+    executor: Executor | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    chunk: int | None = None,
+) -> list[SimResult]:
+    """Simulate many scenarios together: one compiled call, the runs spread over the cores.
+
+    Every run is the same computation as :func:`simulate` (the same compiled kernel on its own
+    inputs), so each result equals the corresponding single run; the scenarios may differ in
+    anything (plant, estimates, disturbances, gains, trajectory, substeps, initial error) except
+    the control period, so that all runs share the sampling instants.
+
+    Parameters
+    ----------
+    scenarios : sequence of Scenario
+        At least one; all with the same ``Ts``.
+    t_final : float
+        Final time, s, > 0, common to all runs. The output of all runs together, ``ROW_WIDTH``
+        x 8 bytes per sample and run, may take at most :func:`output_limit_bytes`.
+    executor : concurrent.futures.Executor, optional
+        Runs the chunks (a ``ProcessPoolExecutor``, or ``client.get_executor()`` of a
+        dask.distributed ``Client`` to spread them over machines); each chunk is one
+        in-process batch (:func:`batch_chunk`), so the results are those of the in-process
+        batch, bit for bit. Default: in this process.
+    progress : callable, optional
+        ``progress(done, total)`` after each chunk, with the number of runs done so far.
+    chunk : int, optional
+        Runs per chunk; default all in one call, or :data:`DEFAULT_CHUNK` when ``executor`` or
+        ``progress`` is given.
+
+    Returns
+    -------
+    list of SimResult
+        In the order of ``scenarios``. In one call their arrays are views into one buffer of
+        shape (len(scenarios), N, 44) (no copies: a batch of 64 paper runs of 8 s holds
+        180 MB); from chunks, views into each chunk's buffer, or own arrays from an executor.
+
+    Raises
+    ------
+    TypeError
+        If ``scenarios`` is not a sequence of Scenario objects, ``executor`` not an Executor or
+        ``progress`` not callable.
+    ValueError
+        If ``scenarios`` is empty or the scenarios do not share ``Ts``, ``t_final`` <= 0 or
+        too long for the memory, or ``chunk`` < 1.
+    """
+    scenarios = _check_scenarios(scenarios)
+    chunk = check_executor(executor, progress, chunk)
+    t_final, _ = _samples(t_final, scenarios[0].Ts, len(scenarios))
+    if executor is None and progress is None and chunk is None:
+        return _batch_run(scenarios, t_final, copy=False)
+    size = DEFAULT_CHUNK if chunk is None else chunk
+    parts = [scenarios[i : i + size] for i in range(0, len(scenarios), size)]
+    if executor is None:
+        chunks = map_chunks(_batch_run, parts, (t_final, False), None, progress)
+    else:
+        chunks = map_chunks(batch_chunk, parts, (t_final,), executor, progress)
+    return [r for part in chunks for r in part]

@@ -39,6 +39,7 @@ MODULES = (
     "views.style",
     "views.widgets",
     "views.scene3d",
+    "views.progress",
     "teaching.eqmap",
     "teaching.apiref",
 )

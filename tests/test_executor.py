@@ -1,0 +1,129 @@
+"""simulate_batch and monte_carlo on a concurrent.futures.Executor: a process pool and a
+dask.distributed LocalCluster of two worker processes give the in-process results bit for bit.
+
+The workers import dualarm from the same tree (PYTHONPATH is inherited) and load the compiled
+loop from the shared on-disk cache.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import pickle
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from distributed import Client, LocalCluster
+
+from dualarm import paper_scenario, simulate_batch
+from dualarm.montecarlo import monte_carlo
+from dualarm.simulate import ROW_LAYOUT
+
+T = 0.05  # s of simulated time per run
+
+
+def _scenarios():
+    sc = paper_scenario()
+    g = sc.gains
+    return [
+        sc,
+        replace(sc, gains=replace(g, eps=4.0)),
+        replace(sc, initial_error=(0.02, 0.01)),
+        replace(sc, gains=replace(g, Kf=(0.05,) * 4), substeps=2),
+        replace(sc, gains=replace(g, switching="sgn")),
+    ]
+
+
+def assert_bit_identical(got, want):
+    assert len(got) == len(want)
+    for a, b in zip(got, want, strict=True):
+        assert (a.status, a.message, a.success) == (b.status, b.message, b.success)
+        assert a.scenario == b.scenario
+        for name, _ in ROW_LAYOUT:
+            x, y = getattr(a, name), getattr(b, name)
+            assert x.shape == y.shape and x.tobytes() == y.tobytes(), name
+
+
+def assert_same_study(got, want):
+    assert got.ratio.tobytes() == want.ratio.tobytes()
+    assert got.worst_error.tobytes() == want.worst_error.tobytes()
+    assert (got.n_failed, got.worst_index, got.fraction_within) == (
+        want.n_failed,
+        want.worst_index,
+        want.fraction_within,
+    )
+    assert got.beta.tobytes() == want.beta.tobytes()
+
+
+@pytest.fixture(scope="module")
+def in_process():
+    return simulate_batch(_scenarios(), T)
+
+
+@pytest.fixture(scope="module")
+def study():
+    return monte_carlo(n_runs=6, t_final=T, t_after=0.0, chunk=2)
+
+
+def test_chunks_in_process_equal_one_call(in_process):
+    calls = []
+    got = simulate_batch(_scenarios(), T, chunk=2, progress=lambda d, n: calls.append((d, n)))
+    assert_bit_identical(got, in_process)
+    assert calls == [(2, 5), (4, 5), (5, 5)]
+
+
+def test_results_pickle_with_their_own_arrays(in_process):
+    r = in_process[1]
+    back = pickle.loads(pickle.dumps(r))
+    assert_bit_identical([back], [r])
+    # a view into the batch buffer pickles its own samples only, not the whole buffer
+    assert len(pickle.dumps(r)) < 2 * sum(getattr(r, n).nbytes for n, _ in ROW_LAYOUT) + 20000
+
+
+def test_process_pool_is_bit_identical(in_process, study):
+    spawn = multiprocessing.get_context("spawn")  # fork is unsafe with numba's threads
+    with ProcessPoolExecutor(2, mp_context=spawn) as pool:
+        got = simulate_batch(_scenarios(), T, executor=pool, chunk=2)
+        mc = monte_carlo(n_runs=6, t_final=T, t_after=0.0, chunk=2, executor=pool)
+    assert_bit_identical(got, in_process)
+    assert_same_study(mc, study)
+
+
+def test_dask_local_cluster_is_bit_identical(in_process, study):
+    with (
+        LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=40,
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        executor = client.get_executor()
+        calls = []
+        got = simulate_batch(
+            _scenarios(), T, executor=executor, chunk=2, progress=lambda d, n: calls.append(d)
+        )
+        mc = monte_carlo(n_runs=6, t_final=T, t_after=0.0, chunk=2, executor=executor)
+        workers = client.run(lambda: __import__("os").getpid())
+    assert len(workers) == 2
+    assert calls == [2, 4, 5]
+    assert_bit_identical(got, in_process)
+    assert_same_study(mc, study)
+    assert np.all(np.isfinite(mc.ratio))
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, words",
+    [
+        (dict(executor="pool"), TypeError, ("executor", "Executor")),
+        (dict(progress=3), TypeError, ("progress", "callable")),
+        (dict(chunk=0), ValueError, ("chunk", ">= 1")),
+    ],
+)
+def test_bad_scale_out_arguments(kwargs, error, words):
+    with pytest.raises(error) as info:
+        simulate_batch([paper_scenario()], T, **kwargs)
+    assert all(w in str(info.value) for w in words)
