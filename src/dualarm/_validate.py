@@ -11,7 +11,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["array", "real", "elbow_signs", "geometry_vector", "lengths_array"]
+__all__ = ["array", "rows", "real", "elbow_signs", "geometry_vector", "lengths_array"]
 
 
 def array(value, name: str, shape: tuple[int, ...], *, positive: bool = False) -> np.ndarray:
@@ -48,6 +48,26 @@ def array(value, name: str, shape: tuple[int, ...], *, positive: bool = False) -
     if positive and not np.all(arr > 0.0):
         raise ValueError(f"{name} must be > 0 elementwise, got {arr.tolist()}")
     return arr
+
+
+def rows(value, name: str, width: int, max_rows: int) -> np.ndarray:
+    """Return ``value`` as a finite float64 array of shape (n, ``width``), 1 <= n <= ``max_rows``
+    (a single row of ``width`` entries is taken as n = 1)."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(
+            f"{name} must be a real array of shape (n, {width}), got {type(value).__name__}"
+        )
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and the like
+        raise ValueError(f"{name} must be a real array of shape (n, {width}): {exc}") from None
+    if arr.ndim == 1:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != width or not 1 <= arr.shape[0] <= max_rows:
+        raise ValueError(
+            f"{name} must have shape (n, {width}) with 1 <= n <= {max_rows}, got {arr.shape}"
+        )
+    return array(arr, name, arr.shape)
 
 
 def real(

@@ -305,7 +305,13 @@ def arm_dynamics(q, qd, beta, lengths, g):
     beta = _validate.array(beta, "beta", (6,))
     lengths = _validate.array(lengths, "lengths", (3,), positive=True)
     g = _validate.real(g, "g")
-    return arm_dynamics_kernel(q, qd, beta, lengths, g)
+    M, C, G = arm_dynamics_kernel(q, qd, beta, lengths, g)
+    if not (np.all(np.isfinite(M)) and np.all(np.isfinite(C)) and np.all(np.isfinite(G))):
+        raise ValueError(
+            "M, C or G overflows float64: beta, lengths, qd or g too large (the products of "
+            f"(34) must stay below {np.finfo(float).max:.3g})"
+        )
+    return M, C, G
 
 
 @kernel

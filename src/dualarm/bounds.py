@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dualarm import _validate
 from dualarm.arm import arm_dynamics
 from dualarm.closed_chain import chain_dynamics
 from dualarm.plant import manifold_state
@@ -33,6 +34,9 @@ __all__ = [
 ]
 
 METHODS = ("path", "property7", "paper")
+#: Most configurations ``qs`` :func:`reaching_time_bound` takes (each costs a few eigenvalue
+#: problems, about 0.1 ms).
+MAX_CONFIGURATIONS = 100_000
 
 
 @dataclass(frozen=True)
@@ -209,9 +213,28 @@ def reaching_time_bound(
         valid and conservative), or Properties 4 and 7 as printed ("paper"; its k_q'' is not an
         upper bound of M, so neither is its k_r'').
     qs : ndarray (n, 6), optional
-        Configurations to take the extremes over; default :func:`path_configurations`.
+        Configurations to take the extremes over, 1 <= n <= :data:`MAX_CONFIGURATIONS`;
+        default :func:`path_configurations`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a scenario that is not a Scenario, an unknown method, a qs of the wrong shape or
+        not finite, or configurations at which H is not positive definite.
     """
-    b = inertia_bounds(scenario, qs)
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
+    if not isinstance(method, str) or method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if qs is not None:
+        qs = _validate.rows(qs, "qs", 6, MAX_CONFIGURATIONS)
+    try:
+        b = inertia_bounds(scenario, qs)
+    except (np.linalg.LinAlgError, ZeroDivisionError) as exc:
+        raise ValueError(
+            f"qs: a configuration is singular ({exc}); allowed: configurations of the closed "
+            "chain away from singularities (default: the desired path)"
+        ) from None
     k_lo, k_hi = b.kr(method)
     g = scenario.gains
     lam_R = float(np.linalg.eigvalsh(g.R_matrix)[0])
@@ -222,6 +245,12 @@ def reaching_time_bound(
     H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
     V0 = 0.5 * float(s0 @ H0 @ s0)
     t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+    if not (k_lo > 0.0 and np.isfinite(k_hi) and np.isfinite(V0) and t_max >= 0.0):
+        raise ValueError(
+            f"qs: H is not positive definite and bounded over these configurations (k_r' = "
+            f"{k_lo:.4g}, k_r'' = {k_hi:.4g}), so (26) gives no bound; allowed: configurations "
+            "of the closed chain away from singularities (default: the desired path)"
+        )
     return ReachingBound(
         t_max=float(t_max),
         c3=float(c3),

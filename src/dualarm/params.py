@@ -120,7 +120,12 @@ class ArmParams:
     links: tuple[Link, Link, Link] = PAPER_LINKS
 
     def __post_init__(self) -> None:
-        links = tuple(self.links)
+        try:
+            links = tuple(self.links)
+        except TypeError:
+            raise TypeError(
+                f"links must be a tuple of three Link objects, got {self.links!r}"
+            ) from None
         if len(links) != 3 or not all(isinstance(lk, Link) for lk in links):
             raise TypeError(f"links must be a tuple of three Link objects, got {self.links!r}")
         object.__setattr__(self, "links", links)

@@ -27,6 +27,8 @@ __all__ = [
 ]
 
 SWITCHING_MODES = ("sat", "sgn")
+#: Most RK4 steps per control period a Scenario takes (the paper's run needs 1).
+MAX_SUBSTEPS = 1000
 
 
 def _vector(name: str, value, n: int, *, positive: bool = True) -> np.ndarray:
@@ -89,10 +91,11 @@ class Gains:
     def __post_init__(self) -> None:
         _ = self.R_matrix  # validates R
         _scalar("eps", self.eps)
+        if not isinstance(self.switching, str):
+            raise TypeError(f"switching must be one of {SWITCHING_MODES}, got {self.switching!r}")
         if self.switching not in SWITCHING_MODES:
             raise ValueError(f"switching must be one of {SWITCHING_MODES}, got {self.switching!r}")
-        if self.switching == "sat":
-            _vector("Delta", self.Delta, 6)
+        _vector("Delta", self.Delta, 6, positive=self.switching == "sat")
         _vector("Kf", self.Kf, 4)
         _vector("Kp", self.Kp, 2)
 
@@ -166,9 +169,7 @@ class DesiredTrajectory:
         _scalar("x_amp", self.x_amp, strict=False)
         _scalar("x_omega", self.x_omega, strict=False)
         for name in ("fn_mean", "fn_amp", "fn_omega"):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ValueError(f"{name} must be a finite real number, got {v!r}")
+            _validate.real(getattr(self, name), name)
 
     @property
     def vector(self) -> np.ndarray:
@@ -263,14 +264,27 @@ class Scenario:
     controller: str = "vsc"
 
     def __post_init__(self) -> None:
+        for name, kind in (
+            ("system", System),
+            ("uncertainty", Uncertainty),
+            ("disturbances", Disturbances),
+            ("gains", Gains),
+            ("trajectory", DesiredTrajectory),
+        ):
+            if not isinstance(getattr(self, name), kind):
+                raise TypeError(
+                    f"{name} must be a dualarm {kind.__name__}, got {type(getattr(self, name))}"
+                )
         controller_code(self.controller)
         _scalar("Ts", self.Ts)
-        if (
-            isinstance(self.substeps, bool)
-            or not isinstance(self.substeps, (int, np.integer))
-            or self.substeps < 1
-        ):
-            raise ValueError(f"substeps must be an integer >= 1, got {self.substeps!r}")
+        if isinstance(self.substeps, bool) or not isinstance(self.substeps, (int, np.integer)):
+            raise TypeError(
+                f"substeps must be an integer in [1, {MAX_SUBSTEPS}], got {self.substeps!r}"
+            )
+        if not 1 <= self.substeps <= MAX_SUBSTEPS:
+            raise ValueError(
+                f"substeps must be an integer in [1, {MAX_SUBSTEPS}], got {self.substeps!r}"
+            )
         _scalar("force_limit", self.force_limit)
         err = _vector("initial_error", self.initial_error, 2, positive=False)
         d3 = self.system.geometry.d3

@@ -35,6 +35,7 @@ counterpart :func:`reaching_grid` holds precomputed runs on an R x eps grid.
 
 from __future__ import annotations
 
+import base64
 import html
 import io
 import math
@@ -57,6 +58,7 @@ from dualarm.scenario import Scenario, paper_scenario
 from dualarm.simulate import SimResult, simulate
 from dualarm.views import style
 from dualarm.views.plots import reaching_phase
+from dualarm.views.progress import progress_steps
 
 __all__ = [
     "SLIDERS",
@@ -487,10 +489,8 @@ class _SliderExplorer(w.VBox, Generic[_Out]):
         self.last = out
         if out.png:
             self.image.value = out.png
-        color = "#006400" if out.ok else "#B22222"
         self.status.value = (
-            f'<span style="color:{color}">{html.escape(out.message)}</span>'
-            f" <small>({out.elapsed:.2f} s)</small>"
+            f"{_status_html(out.message, out.ok)} <small>({out.elapsed:.2f} s)</small>"
         )
         return out
 
@@ -557,14 +557,67 @@ def gain_explorer(
         An ``ipywidgets.VBox``: display it (last line of a cell). Its ``last`` attribute holds
         the latest :class:`ExplorerOutput`.
     """
+    _check_factory(scenario, "scenario", run)
+    t_final = _check_t_final(t_final)
     return GainExplorer(scenario, t_final=t_final, run=run)
 
 
-def _panel(message: str, ok: bool, png: bytes, max_width: str = "900px") -> w.VBox:
-    """One precomputed panel: the coloured message line above the figure's PNG."""
-    color = "#006400" if ok else "#B22222"
-    msg = w.HTML(f'<span style="color:{color}">{html.escape(message)}</span>')
-    img = w.Image(value=png, format="png", layout=w.Layout(width="100%", max_width=max_width))
+#: Most panels a precomputed grid holds (each is one simulation and one figure).
+MAX_PANELS = 64
+
+
+def _check_factory(scenario, name: str, run: bool = True) -> None:
+    """The explorers' common arguments: a Scenario or None, and ``run`` a bool."""
+    if scenario is not None and not isinstance(scenario, Scenario):
+        raise TypeError(f"{name} must be a dualarm Scenario or None, got {type(scenario).__name__}")
+    if not isinstance(run, bool):
+        raise TypeError(f"run must be True or False, got {run!r}")
+
+
+def _check_t_final(t_final) -> float:
+    """t_final of an explorer, s: in (0, the t_final slider's maximum]."""
+    return _validate.real(t_final, "t_final", lo=0.0, lo_open=True, hi=SLIDERS["t_final"].hi)
+
+
+def _check_grid_size(name: str, *grids) -> None:
+    """Each grid a sequence (not a string), the panels at most :data:`MAX_PANELS`."""
+    n = 1
+    for grid in grids:
+        if isinstance(grid, (str, bytes)) or not hasattr(grid, "__len__"):
+            raise TypeError(f"{name} must be a sequence of real numbers, got {grid!r}")
+        n *= len(grid)
+    if n > MAX_PANELS:
+        raise ValueError(f"{name}: {n} panels, allowed range 1 .. {MAX_PANELS} (MAX_PANELS)")
+
+
+def _status_html(message: str, ok: bool) -> str:
+    """The message line: green with a check mark, or red with a cross (not colour alone)."""
+    color, mark = ("#006400", "✓ ok:") if ok else ("#B22222", "✗ failed:")
+    return f'<span style="color:{color}">{mark} {html.escape(message)}</span>'
+
+
+#: Alt text of the precomputed panels' figures, by kind of figure.
+PANEL_ALT = {
+    "dashboard": "Dashboard of one closed-loop run against time: tracking errors e_x and "
+    "e_theta, internal and contact forces against their desired values, the switching "
+    "functions s_i / Delta_i, and the joint torques of both robots",
+    "reaching": "Norm of the switching function ||s(t)|| during the reaching phase against the "
+    "envelope (28), with the bound t_max of (26) and the measured reaching time marked",
+}
+
+
+def _panel(
+    message: str, ok: bool, png: bytes, max_width: str = "900px", kind: str = "dashboard"
+) -> w.VBox:
+    """One precomputed panel: the message line above the figure's PNG, an ``<img>`` with alt
+    text (:data:`PANEL_ALT` and the message)."""
+    msg = w.HTML(_status_html(message, ok))
+    alt = html.escape(f"{PANEL_ALT[kind]}. {message}", quote=True)
+    src = "data:image/png;base64," + base64.b64encode(png).decode()
+    img = w.HTML(
+        f'<img class="widget-image" src="{src}" alt="{alt}" style="width:100%">',
+        layout=w.Layout(width="100%", max_width=max_width),
+    )
     return w.VBox([msg, img])
 
 
@@ -588,7 +641,8 @@ class StaticGrid(w.VBox):
         grid = [float(v) for v in grid]
         if not grid:
             raise ValueError("grid must hold at least one value")
-        self.outputs = [explorer_update({key: v, "t_final": t_final}, base) for v in grid]
+        step = progress_steps(len(grid), "static grid")
+        self.outputs = [step(explorer_update({key: v, "t_final": t_final}, base)) for v in grid]
         panels = [_panel(out.message, out.ok, out.png) for out in self.outputs]
         self.stack = w.Stack(panels, selected_index=0)
         spec = SLIDERS[key]
@@ -613,7 +667,14 @@ def static_grid(
     Every other value stays at ``base_scenario``'s (default: the paper's). The switch is a
     front-end link, so it keeps working in the static HTML book, where no kernel can re-run a
     simulation; each panel shows the dashboard and the message of :func:`explorer_update`.
+    ``grid`` holds 1 to :data:`MAX_PANELS` finite values; ``t_final`` lies in (0, 8] s.
     """
+    if not isinstance(key, str):
+        raise TypeError(f"key must be one of {list(SLIDERS)}, got {key!r}")
+    _check_grid_size("grid", grid)
+    grid = [_validate.real(v, f"grid[{i}]") for i, v in enumerate(grid)]
+    _check_factory(base_scenario, "base_scenario")
+    t_final = _check_t_final(t_final)
     return StaticGrid(key, grid, base_scenario, t_final)
 
 
@@ -875,6 +936,7 @@ def reaching_explorer(scenario: Scenario | None = None, run: bool = True) -> Rea
     ReachingExplorer
         An ``ipywidgets.VBox``: display it (last line of a cell).
     """
+    _check_factory(scenario, "scenario", run)
     return ReachingExplorer(scenario, run=run)
 
 
@@ -904,15 +966,19 @@ class ReachingStaticGrid(w.VBox):
             grids[key] = [_validate.real(v, key, lo=0.0, lo_open=True, hi_open=True) for v in vals]
         Delta_scale = _validate.real(Delta_scale, "Delta_scale", lo=0.0, lo_open=True, hi_open=True)
         base = reaching_base(base)
+        step = progress_steps(len(grids["R_scale"]) * len(grids["eps"]), "reaching grid")
         self.outputs = [
             [
-                reaching_update({"R_scale": r, "eps": e, "Delta_scale": Delta_scale}, base)
+                step(reaching_update({"R_scale": r, "eps": e, "Delta_scale": Delta_scale}, base))
                 for e in grids["eps"]
             ]
             for r in grids["R_scale"]
         ]
         inner = [
-            w.Stack([_panel(o.message, o.ok, o.png, "760px") for o in row], selected_index=0)
+            w.Stack(
+                [_panel(o.message, o.ok, o.png, "760px", "reaching") for o in row],
+                selected_index=0,
+            )
             for row in self.outputs
         ]
         self.stack = w.Stack(inner, selected_index=0)
@@ -955,5 +1021,9 @@ def reaching_grid(
         Default :func:`reaching_base`.
     Delta_scale : float in (0, inf)
         Factor on the base Delta, the same for every panel.
+
+    At most :data:`MAX_PANELS` pairs.
     """
+    _check_grid_size("R_scale x eps", R_scale, eps)
+    _check_factory(base_scenario, "base_scenario")
     return ReachingStaticGrid(R_scale, eps, base_scenario, Delta_scale)
