@@ -77,6 +77,8 @@ sphinx:
     # tools/static_book_env.py: sets DUALARM_STATIC_BOOK=1 for the kernels of the build, so
     # that a kernel-only slider is drawn disabled in the static pages.
     static_book_env: tools/
+    # tools/quiet_progress.py: DUALARM_PROGRESS=0 for the kernels, so no progress bar in a page.
+    quiet_progress: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -103,6 +105,7 @@ sphinx:
     # The paper's numbers are in the titles (":nonumber:" on every block), so the title reads
     # "Property 5 (...)" rather than "Property (5 ...)"; see CONTRIBUTING.md.
     proof_title_format: "%t"
+      - quiet_progress
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.

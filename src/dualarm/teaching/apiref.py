@@ -46,6 +46,7 @@ MODULES = (
     "views.sliding1d_plots",
     "views.sliding1d_explorer",
     "views.scene3d",
+    "views.progress",
     "teaching.eqmap",
     "teaching.apiref",
 )
