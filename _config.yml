@@ -72,6 +72,9 @@ sphinx:
     paper_eqnums: tools/
     # tools/nbclient_wakeup.py: a cell must not stall until its timeout on a missed wake-up.
     nbclient_wakeup: tools/
+    # tools/api_autodoc.py: autodoc documents numba kernels as their Python function, and
+    # resolves the docstrings' short names (:func:`simulate`) to the documented objects.
+    api_autodoc: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -89,6 +92,11 @@ sphinx:
       - vendor_assets
       - paper_eqnums
       - nbclient_wakeup
+      # The API reference (book/api/): autodoc with numpydoc docstrings, and source links.
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
+      - sphinx.ext.viewcode
+      - api_autodoc
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.
@@ -115,3 +123,13 @@ sphinx:
     math_numfig: false
     math_eqref_format: "({number})"
     suppress_warnings: ["myst.domains"]
+    # API reference: numpydoc only, members in source order, no type hints (the Parameters
+    # sections give the types; hints would be unresolvable references under -n). Parameter
+    # and attribute types stay text: numpy, sympy, matplotlib have no inventory offline.
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    autodoc_member_order: bysource
+    autodoc_typehints: "none"
+    add_module_names: false

@@ -6,4 +6,23 @@ options:
   numbered: true
 chapters:
   - glob: book/[0-9]*
+  - file: book/api/index
+    sections:
+      - file: book/api/dualarm.params
+      - file: book/api/dualarm.arm
+      - file: book/api/dualarm.closed_chain
+      - file: book/api/dualarm.reduced
+      - file: book/api/dualarm.plant
+      - file: book/api/dualarm.scenario
+      - file: book/api/dualarm.vsc
+      - file: book/api/dualarm.simulate
+      - file: book/api/dualarm.bounds
+      - file: book/api/dualarm.forceloop
+      - file: book/api/dualarm.chattering
+      - file: book/api/dualarm.montecarlo
+      - file: book/api/dualarm.analysis
+      - file: book/api/dualarm._jit
+      - file: book/api/dualarm.checks
+      - file: book/api/dualarm.views
+      - file: book/api/dualarm.teaching
   - file: book/references

@@ -1,5 +1,6 @@
 """The equation map names only functions and tests that exist, and covers (1)-(38)."""
 
+import importlib
 import re
 from pathlib import Path
 
@@ -8,6 +9,7 @@ import pytest
 from dualarm.teaching.eqmap import EQUATIONS, as_markdown, resolve
 
 TESTS = Path(__file__).parent
+ROOT = TESTS.parent
 
 
 def test_covers_every_equation_once():
@@ -26,12 +28,35 @@ def test_functions_and_tests_exist(entry):
 
 
 def test_markdown_has_a_row_per_equation():
-    assert as_markdown().count("\n| (") == 38
+    rows = re.findall(r"^\* - \{eq\}`eq-(\d+)`$", as_markdown(), re.M)
+    assert rows == [str(n) for n in range(1, 39)]
+
+
+def test_every_equation_number_links_to_a_label_in_the_book():
+    """{eq}`eq-N` needs the chapter's ``:label: eq-N`` (once; tools/paper_eqnums.py)."""
+    text = "".join(p.read_text(encoding="utf-8") for p in (ROOT / "book").glob("*.md"))
+    labels = re.findall(r"^:label: (eq-\d+)$", text, re.M)
+    for e in EQUATIONS:
+        assert labels.count(f"eq-{e.number}") == 1, e.number
 
 
 def test_function_links_point_at_api_entries():
-    from dualarm.teaching.apiref import api_markdown
+    """Each function link names an object that an API page documents (its module's automodule
+    lists members from ``__all__``)."""
+    pages = "".join(p.read_text(encoding="utf-8") for p in (ROOT / "book" / "api").glob("*.md"))
+    documented = set(re.findall(r"automodule:: (\S+)", pages))
+    used = re.findall(r"\{py:obj\}`[^<`]* <(dualarm\.[^>]+)>`", as_markdown())
+    assert len(used) == sum(len(e.functions) for e in EQUATIONS)
+    for target in used:
+        module, _, name = target.rpartition(".")
+        assert module in documented, target
+        assert name in importlib.import_module(module).__all__, target
 
-    labels = set(re.findall(r"^\((api-[^)]*)\)=", api_markdown(), re.M))
-    used = set(re.findall(r"<(api-[^>]*)>", as_markdown()))
-    assert len(used) >= 38 and used <= labels, sorted(used - labels)
+
+def test_formulas_are_latex_not_ascii():
+    """The equations are typeset: every one is inline math, with no unbalanced braces."""
+    md = as_markdown()
+    for e in EQUATIONS:
+        assert e.formula.count("{") == e.formula.count("}"), e.number
+        assert "|" not in e.formula, e.number  # a pipe would end a table cell
+    assert md.count("$") >= 2 * len(EQUATIONS)

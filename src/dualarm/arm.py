@@ -133,7 +133,7 @@ def inverse_kinematics_kernel(xe, Li, elbow_sign):
     """Closed-form inverse kinematics (kernel, no checks).
 
     The wrist is at w = [x_e - L3 cos theta, y_e - L3 sin theta]; with
-    cos q2 = (|w|^2 - L1^2 - L2^2) / (2 L1 L2) and sin q2 = elbow_sign sqrt(1 - cos^2 q2),
+    cos q2 = (``|w|^2`` - L1^2 - L2^2) / (2 L1 L2) and sin q2 = elbow_sign sqrt(1 - cos^2 q2),
     q2 = atan2(sin q2, cos q2), q1 = atan2(w_y, w_x) - atan2(L2 sin q2, L1 + L2 cos q2) and
     q3 = theta - q1 - q2 (not wrapped, so that q1 + q2 + q3 = theta exactly).
 

@@ -1,1 +1,1 @@
-"""Teaching scaffolding: exercise self-checks, the equation map and the API page generator."""
+"""Teaching scaffolding: exercise self-checks, the tables and the equation map."""

@@ -537,7 +537,7 @@ def _paper_start_config():
 
 def check_ch5_kf_limit(answer) -> CheckResult:
     """Exercise 5.2: the largest k such that K_f = k I keeps the sampled force loop convergent at
-    the start pose, k < min_j 2 Re(lambda_j) / |lambda_j|^2 over the eigenvalues of S-hat.
+    the start pose, k < min_j 2 Re(lambda_j) / ``|lambda_j|^2`` over the eigenvalues of S-hat.
     Tolerance 1 % relative."""
     k = _as_float(answer, "a number: the limit of k (1/kg)")
     if isinstance(k, CheckResult):

@@ -110,7 +110,7 @@ def _quiet(enabled: bool = True):
 
 
 def start_server(port: int = 0, quiet: bool = True):
-    """A :class:`viser.ViserServer` on 127.0.0.1 only (never 0.0.0.0), ``port=0``: a free one.
+    """A ``viser.ViserServer`` on 127.0.0.1 only (never 0.0.0.0), ``port=0``: a free one.
 
     ``quiet`` swallows the banner viser prints. Stop it with :func:`stop_server` (quiet) or
     ``server.stop()``.
@@ -312,15 +312,15 @@ def _frame_indices(result: SimResult, fps: float, speed: float = 1.0) -> np.ndar
 class Replay:
     """A play / pause / time-scrub GUI in viser's panel that replays a SimResult.
 
+    The GUI: a "Play" checkbox (``self.playing``), a time slider ``t [s]`` (``self.time``; moving
+    it scrubs), a speed dropdown and a status line. :meth:`close` stops the playback thread.
+
     Parameters
     ----------
     scene : Scene3D
     result : SimResult
     fps : float
         Redraws per second while playing.
-
-    The GUI: a "Play" checkbox (``self.playing``), a time slider ``t [s]`` (``self.time``; moving
-    it scrubs), a speed dropdown and a status line. :meth:`close` stops the playback thread.
     """
 
     def __init__(self, scene: Scene3D, result: SimResult, fps: float = 30.0):
