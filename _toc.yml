@@ -15,6 +15,7 @@ chapters:
       - file: book/api/dualarm.plant
       - file: book/api/dualarm.scenario
       - file: book/api/dualarm.vsc
+      - file: book/api/dualarm.controllers
       - file: book/api/dualarm.simulate
       - file: book/api/dualarm.bounds
       - file: book/api/dualarm.forceloop

@@ -62,15 +62,22 @@ def _candidates(env, target: str, objtypes: tuple[str, ...]) -> list[str]:
 
 
 def _defined_at(target: str) -> str | None:
-    """``dualarm.simulate_batch`` -> ``dualarm.simulate.simulate_batch`` (a re-export)."""
-    module, _, name = target.rpartition(".")
-    try:
-        obj = getattr(importlib.import_module(module), name)
-    except (ImportError, AttributeError, ValueError):
-        return None
-    obj = getattr(obj, "py_func", obj)
-    home, qualname = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
-    return f"{home}.{qualname}" if home and qualname and home != module else None
+    """``dualarm.simulate_batch`` -> ``dualarm.simulate.simulate_batch``, and
+    ``dualarm.Scenario.controller`` -> ``dualarm.scenario.Scenario.controller`` (re-exports)."""
+    parts = target.split(".")
+    for i in range(len(parts) - 1, 0, -1):
+        try:
+            module = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        obj = getattr(module, parts[i], None)
+        obj = getattr(obj, "py_func", obj)
+        home = getattr(obj, "__module__", None)
+        qualname = getattr(obj, "__qualname__", None)
+        if not (home and qualname) or home == module.__name__:
+            return None
+        return ".".join([home, qualname, *parts[i + 1 :]])
+    return None
 
 
 def _inside(node: nodes.Node, kind: type) -> bool:

@@ -1,7 +1,7 @@
 """The simulation scenario of Section IV: gains, desired trajectories (38), and the scenario record.
 
 Everything the closed loop needs is gathered in one frozen :class:`Scenario`; variants are made
-with :func:`dataclasses.replace`, e.g. ``replace(s, gains=replace(s.gains, eps=5.0))``.
+with ``dataclasses.replace``, e.g. ``replace(s, gains=replace(s.gains, eps=5.0))``.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ chapter of the book give the reasons):
   ``scenario.force_limit``, the object leaves the circle (|x| >= d3), an arm cannot reach its
   grasp, or J_q becomes singular.
 
-The whole loop is one compiled kernel (:func:`closed_loop`, numba) calling the per-equation
+The whole loop is one compiled kernel (:func:`_closed_loop`, numba) calling the per-equation
 functions of the model. Its data are named: the plant's inputs travel as one :class:`PlantData`,
 the controller's as one :class:`dualarm.vsc.ControllerData`, the plant at a state as one
 :class:`dualarm.plant.PlantState`, and each output row follows :data:`ROW_LAYOUT`. Each plant
