@@ -53,10 +53,13 @@ def test_every_api_page_is_in_the_toc():
 @pytest.mark.parametrize("module", _public_modules())
 def test_every_public_name_has_a_docstring(module):
     """autodoc documents the names of ``__all__`` that have a docstring (a ``#:`` comment for
-    data): one without would be missing from the page."""
+    data), and those a page names in its own directive (``.. autodata:: module.NAME``): any
+    other would be missing from the page."""
     mod = importlib.import_module(module)
+    pages = "".join(p.read_text() for p in API.glob("*.md"))
+    explicit = set(re.findall(rf"^\.\. auto\w+:: {re.escape(module)}\.(\w+)$", pages, re.M))
     attr_docs = {name for (_, name) in ModuleAnalyzer.for_module(module).find_attr_docs()}
-    for name in mod.__all__:
+    for name in set(mod.__all__) - explicit:
         obj = getattr(mod, name)
         target = getattr(obj, "py_func", obj)  # numba kernels: the Python function
         if callable(target) or inspect.isclass(target):
