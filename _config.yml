@@ -79,6 +79,9 @@ sphinx:
     static_book_env: tools/
     # tools/quiet_progress.py: DUALARM_PROGRESS=0 for the kernels, so no progress bar in a page.
     quiet_progress: tools/
+    # tools/api_autodoc.py: autodoc documents numba kernels as their Python function, and
+    # resolves the docstrings' short names (:func:`simulate`) to the documented objects.
+    api_autodoc: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -100,12 +103,17 @@ sphinx:
       - nbclient_wakeup
       - student_edition
       - static_book_env
+      - quiet_progress
       # Theorem, property, assumption, remark and proof blocks (prf:theorem, prf:proof, ...).
       - sphinx_proof
+      # The API reference (book/api/): autodoc with numpydoc docstrings, and source links.
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
+      - sphinx.ext.viewcode
+      - api_autodoc
     # The paper's numbers are in the titles (":nonumber:" on every block), so the title reads
     # "Property 5 (...)" rather than "Property (5 ...)"; see CONTRIBUTING.md.
     proof_title_format: "%t"
-      - quiet_progress
     bibtex_reference_style: author_year
     # Not `_static/` at the root: Jupyter Book would inject every .js/.css in it into every
     # page. Everything below lands in _build/html/_static/.
@@ -132,3 +140,13 @@ sphinx:
     math_numfig: false
     math_eqref_format: "({number})"
     suppress_warnings: ["myst.domains"]
+    # API reference: numpydoc only, members in source order, no type hints (the Parameters
+    # sections give the types; hints would be unresolvable references under -n). Parameter
+    # and attribute types stay text: numpy, sympy, matplotlib have no inventory offline.
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    autodoc_member_order: bysource
+    autodoc_typehints: "none"
+    add_module_names: false
