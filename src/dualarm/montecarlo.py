@@ -29,6 +29,7 @@ assertions in a few seconds.
 from __future__ import annotations
 
 import os
+import sys
 import time
 from dataclasses import dataclass, replace
 
@@ -358,18 +359,25 @@ def monte_carlo(
     )
 
 
-def _progress_bar(desc: str):
-    """A tqdm bar on stderr as a ``progress(done, total)`` callback, and the bar (to close)."""
-    # tqdm only here, for the command line: the library itself takes any callback
-    from tqdm import tqdm
-
-    bar = tqdm(desc=desc, unit="run", disable=os.environ.get(PROGRESS_ENV) == "0")
+def _progress_line(desc: str, stream=None):
+    """A ``progress(done, total)`` callback that rewrites one line on stderr ("desc: done/total
+    runs, elapsed s"), and a function that ends the line. The core needs no progress package for
+    its command line; notebooks use :func:`dualarm.views.progress.progress_bar` instead."""
+    stream = sys.stderr if stream is None else stream
+    quiet = os.environ.get(PROGRESS_ENV) == "0"
+    t0 = time.perf_counter()
 
     def progress(done: int, total: int) -> None:
-        bar.total = total
-        bar.update(done - bar.n)
+        if not quiet:
+            elapsed = time.perf_counter() - t0
+            stream.write(f"\r{desc}: {done}/{total} runs, {elapsed:.0f} s")
+            stream.flush()
 
-    return progress, bar
+    def close() -> None:
+        if not quiet:
+            stream.write("\n")
+
+    return progress, close
 
 
 #: ``DUALARM_PROGRESS=0`` turns the progress bars off (the book build sets it).
@@ -380,7 +388,6 @@ def main(argv=None) -> None:  # pragma: no cover - a report for the command line
     # argparse, time and concurrent.futures serve the command line only
     import argparse
     import multiprocessing
-    import time
     from concurrent.futures import ProcessPoolExecutor
 
     parser = argparse.ArgumentParser(description="reaching-time grid and Monte Carlo study")
@@ -398,14 +405,14 @@ def main(argv=None) -> None:  # pragma: no cover - a report for the command line
             print(f"  {lam:6g} {e:6g}   {grid.t_reach[i, j]:10.4f}  {grid.t_max[i, j]:10.4f}")
     print(f"  all below t_max: {grid.all_below_bound}")
     t0 = time.perf_counter()
-    progress, bar = _progress_bar("Monte Carlo")
+    progress, close = _progress_line("Monte Carlo")
     if args.workers > 0:
         spawn = multiprocessing.get_context("spawn")  # fork is unsafe with numba's threads
         with ProcessPoolExecutor(args.workers, mp_context=spawn) as pool:
             mc = monte_carlo(args.runs, executor=pool, progress=progress)
     else:
         mc = monte_carlo(args.runs, progress=progress)
-    bar.close()
+    close()
     print(
         f"Monte Carlo, {mc.n_runs} runs of {mc.t_final:g} s ({time.perf_counter() - t0:.1f} s): "
         f"{100 * mc.fraction_within:.1f} % keep |e_x| <= {1e3 * mc.precision[0]:.3g} mm and "
