@@ -104,6 +104,8 @@ sphinx:
         # Where the manager would fetch widget modules it does not bundle: a local path, so
         # that a missing module is a visible 404 on 127.0.0.1, never a request to the network.
         data-jupyter-widgets-cdn: "_static/widgets-cdn-disabled/"
+    # tools/vendor_assets.py: greys out and disables the widgets that need a kernel.
+    html_js_files: [static-book.js]
     html_context:
       default_mode: light
     html_theme_options:

@@ -11,6 +11,10 @@ This script fetches pinned versions through package registries instead and write
 * ``html-manager/``  ``@jupyter-widgets/html-manager`` (npm), the version range that the
   installed ipywidgets 8 declares, with its font files;
 * ``widgets-setup.js`` tells the widget manager where its fonts are;
+* ``static-book.js`` greys out and disables the widgets that need a kernel (class
+  ``dualarm-live-only``) in the static book, where they could only move their readouts;
+* ``uplot/``         uPlot (npm ``uplot``), the canvas chart library that draws the static
+  explorer (:mod:`dualarm.views.static_explorer` inlines its minified build into the page);
 * ``viser-client/``  the single-file viser web client, copied from the installed ``viser``
   wheel (it must match the Python package's version), for offline playback of recordings;
 * ``MANIFEST.json``  what was vendored: versions, checksums, licences.
@@ -93,6 +97,14 @@ NPM_PINS = (
         keep=("dist", "package.json"),
         drop=(".map", "/embed.js", "libembed-amd.js"),
     ),
+    NpmPin(
+        key="uplot",
+        name="uplot",
+        version="1.6.32",
+        integrity="sha512-KIMVnG68zvu5XXUbC4LQEPnhwOxBuLyW1AHtpm6IKTXImkbLgkMy+jabjLgSLMasNuGGzQm/ep3tOkyTxpiQIw==",
+        # The browser build (51 kB minified) and its stylesheet; no module or type files.
+        keep=("dist/uPlot.iife.min.js", "dist/uPlot.min.css", "LICENSE", "package.json"),
+    ),
 )
 
 # Loaded after require.js and before html-manager/embed-amd.js (see nb_ipywidgets_js in
@@ -139,6 +151,43 @@ WIDGETS_SETUP_JS = """\
 """
 
 
+# Loaded in the head of every page of the built book (html_js_files in _config.yml), never in
+# JupyterLab. A widget with the class dualarm-live-only (the live explorers, the slider of
+# chapter 1) re-runs Python on every change, which a static page cannot: its controls would
+# only move their readouts. This greys them out and makes the widget inert (no focus, no
+# pointer or keyboard input); the chapter's note above the widget says why.
+STATIC_BOOK_JS = """\
+// Written by tools/vendor_assets.py. Loaded in the head of every page of the static book.
+(function () {
+  var css = document.createElement("style");
+  css.textContent =
+    ".dualarm-live-only .widget-slider, .dualarm-live-only .widget-button," +
+    " .dualarm-live-only button, .dualarm-live-only input" +
+    " { opacity: 0.4; filter: grayscale(1); cursor: not-allowed; }";
+  document.head.appendChild(css);
+  function disable(root) {
+    if (!root.hasAttribute("inert")) {
+      root.setAttribute("inert", "");
+      root.setAttribute("aria-disabled", "true");
+      root.title = "needs a running Python kernel: open the chapter in JupyterLab";
+    }
+    var ctl = root.querySelectorAll("input, button, select, textarea, [tabindex]");
+    for (var i = 0; i < ctl.length; i++) {
+      if ("disabled" in ctl[i]) ctl[i].disabled = true;
+      if (ctl[i].getAttribute("tabindex") !== "-1") ctl[i].setAttribute("tabindex", "-1");
+    }
+  }
+  function scan() {
+    var live = document.querySelectorAll(".dualarm-live-only");
+    for (var i = 0; i < live.length; i++) disable(live[i]);
+  }
+  // The widget manager renders after the page has loaded: watch for its views.
+  new MutationObserver(scan).observe(document.documentElement, { childList: true, subtree: true });
+  document.addEventListener("DOMContentLoaded", scan);
+})();
+"""
+
+
 class VendorError(RuntimeError):
     """Vendoring failed; the message says what to do."""
 
@@ -163,6 +212,7 @@ def expected_manifest() -> dict:
         },
         "viser": {"version": metadata.version("viser")},
         "widgets_setup_sha256": hashlib.sha256(WIDGETS_SETUP_JS.encode()).hexdigest(),
+        "static_book_sha256": hashlib.sha256(STATIC_BOOK_JS.encode()).hexdigest(),
     }
 
 
@@ -276,12 +326,14 @@ def vendor(vendor_dir: Path = VENDOR_DIR, log=print) -> None:
         viser = _copy_viser_client(stage)
         log(f"vendored viser client {viser['version']} (sha256 verified against the wheel)")
         (stage / "widgets-setup.js").write_text(WIDGETS_SETUP_JS)
+        (stage / "static-book.js").write_text(STATIC_BOOK_JS)
         manifest = expected_manifest()
         manifest["licenses"] = {
             "mathjax": "Apache-2.0",
             "requirejs": "MIT",
             "html-manager": "BSD-3-Clause",
             "viser": "MIT",
+            "uplot": "MIT",
         }
         (stage / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")
         old = tmp / "old"
