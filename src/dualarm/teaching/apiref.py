@@ -38,6 +38,7 @@ MODULES = (
     "views.diagrams",
     "views.style",
     "views.widgets",
+    "views.static_explorer",
     "views.scene3d",
     "teaching.eqmap",
     "teaching.apiref",
