@@ -122,6 +122,12 @@ def test_ui_release_reruns_in_place_and_reset():
     assert ui.last is not first
     assert ui.last.result.scenario.gains.Kp == (12.0, 12.0)
     assert ui.image is image and image.value == ui.last.png != first.png
+    # Redrawn in place: the same figure, its curves now the new run's, its title the variant.
+    assert ui.last.figure is first.figure
+    e_x = ui.last.figure.axes[0].get_lines()[0]
+    np.testing.assert_allclose(e_x.get_ydata(), ui.last.result.e_p[:, 0] * 1e3)
+    assert "K_p = 12 (paper 15)" in ui.last.figure._suptitle.get_text()
+    assert "dualarm-live-only" in ui._dom_classes
     assert ui.last.values == ui.values()
 
     ui.sliders["Kf"].value = 0.2
@@ -156,6 +162,13 @@ def test_static_grid_links_slider_and_panels():
     assert isinstance(link, Link)
     assert link.source == (grid.selector, "index") and link.target == (grid.stack, "selected_index")
     assert not math.isnan(grid.outputs[0].t_max)
+    # Each panel's line states its own force numbers; the figure says which panel it is.
+    for out in grid.outputs:
+        err = np.abs(out.result.e_f[:, 3]).max()
+        assert f"max |f_n − f_nd| = {err:.3g} N over the run" in out.message
+    assert (
+        "Precomputed K_f [1/kg] grid, panel 2 of 2" in grid.outputs[1].figure._suptitle.get_text()
+    )
 
 
 # --- the reaching explorer (chapter 7) -----------------------------------------------------
@@ -250,6 +263,10 @@ def test_reaching_explorer_release_reruns_in_place():
     ui.sliders["eps"].value = 10.0  # what a release sends
     assert ui.last is not first and ui.last.scenario.gains.eps == 10.0
     assert ui.image is image and image.value == ui.last.png != first.png
+    assert ui.last.figure is first.figure  # redrawn in place
+    norm = ui.last.figure.axes[0].get_lines()[0]
+    np.testing.assert_allclose(norm.get_ydata(), np.linalg.norm(ui.last.result.s, axis=1))
+    assert f"{ui.last.t_max:.3f}" in ui.last.figure.axes[0].get_legend().get_texts()[3].get_text()
     assert ui.last.t_max < first.t_max
     assert f"{ui.last.t_max:.3f}" in ui.status.value
     ui.reset_button.click()

@@ -44,6 +44,8 @@ from typing import Generic, TypeVar
 
 import ipywidgets as w
 import numpy as np
+import PIL.Image
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from dualarm import _validate
@@ -56,7 +58,7 @@ from dualarm.bounds import (
 from dualarm.scenario import Scenario, paper_scenario
 from dualarm.simulate import SimResult, simulate
 from dualarm.views import style
-from dualarm.views.plots import reaching_phase
+from dualarm.views.plots import reaching_phase, variant_label
 
 __all__ = [
     "SLIDERS",
@@ -207,13 +209,6 @@ class ExplorerOutput:
     timings: dict = field(default_factory=dict)
 
 
-def _vlines(ax, t_max: float, t_reach: float) -> None:
-    if math.isfinite(t_max):
-        ax.axvline(t_max, color=style.ROLE["desired"], ls="-.", lw=1.0, label="$t_{max}$ (26)")
-    if math.isfinite(t_reach) and t_reach > 0:
-        ax.axvline(t_reach, color=style.OKABE_ITO["bluish_green"], lw=1.0, label="reached")
-
-
 def _decimated(result: SimResult, step: int) -> SimResult:
     if step == 1:
         return result
@@ -221,61 +216,178 @@ def _decimated(result: SimResult, step: int) -> SimResult:
     return replace(result, **{k: getattr(result, k)[::step] for k in keep})
 
 
-def dashboard(result: SimResult, t_max: float = math.nan, t_reach: float = math.inf) -> Figure:
-    """One figure with the quantities of Figs. 3-8 for the explorer (4 x 2 panels).
+def _autoscale(ax) -> None:
+    ax.relim(visible_only=True)
+    ax.autoscale_view()
 
-    Tracking errors e_x, e_theta with +-Delta_i/K_p,i (Fig. 3); internal force (Fig. 4); contact
-    force f_n against f_nd (Fig. 5); switching functions s_i / Delta_i with the boundary layer
-    +-1, t_max (26) and the measured reaching time (Fig. 6); the torques of both robots (Figs.
-    7-8).
+
+def _vline(ax, **kw):
+    """A vertical line to move with ``set_xdata`` (visible once it has a finite place)."""
+    return ax.axvline(0.0, **kw)
+
+
+def _place_vline(line, t: float) -> None:
+    ok = math.isfinite(t) and t > 0
+    line.set_visible(ok)
+    if ok:
+        line.set_xdata([t, t])
+
+
+class Dashboard:
+    """The explorer's figure (4 x 2 panels), built once and redrawn in place on every update.
+
+    Tracking errors e_x, e_theta with the precision band +-Delta_i/K_p,i (Fig. 3); internal
+    force (Fig. 4); contact force f_n against f_nd (Fig. 5); switching functions s_i / Delta_i
+    with the boundary layer +-1, t_max (26) and the measured reaching time (Fig. 6); the torques
+    of both robots (Figs. 7-8). :meth:`update` only moves the artists (``set_data``, axis
+    limits, the title): no new figure and, after the first draw, no new layout, so a redraw
+    costs a fraction of drawing a new figure. :meth:`png` renders it (Agg, 72 dpi).
+
+    Attributes
+    ----------
+    figure : matplotlib Figure
     """
-    g = result.scenario.gains
-    # At most ~2000 points per curve: the PNG looks the same and draws several times faster.
-    step = max(1, len(result.t) // 2000)
-    result = _decimated(result, step)
-    t = result.t
-    with style.context():
-        fig = Figure(figsize=(10.0, 9.0), layout="constrained")
-        ax = fig.subplots(4, 2, sharex=True)
-        prec = g.Delta_vector[4:] / g.Kp_vector
-        for k, (sc, lab) in enumerate(((1e3, "$e_x$ [mm]"), (1e3, r"$e_\theta$ [mrad]"))):
-            a = ax[0, k]
-            a.plot(t, result.e_p[:, k] * sc, color=style.ROLE["actual"])
-            for sgn in (1, -1):
-                a.axhline(sgn * prec[k] * sc, color=style.ROLE["bound"], ls="--", lw=1.0)
-            a.set_ylabel(lab)
-        a = ax[1, 0]
-        for k, lab in enumerate((r"$f_{int,x}$ [N]", r"$f_{int,y}$ [N]", r"$m_{int,z}$ [N m]")):
-            a.plot(t, result.f[:, k], label=lab, lw=1.2)
-        a.set_ylabel("internal force")
-        a.legend(loc="upper right", fontsize=8, ncols=3)
-        a = ax[1, 1]
-        a.plot(t, result.f[:, 3], color=style.ROLE["actual"], label="$f_n$")
-        a.plot(
-            t, result.f_des[:, 3], color=style.ROLE["desired"], ls="--", lw=1.2, label="$f_{nd}$"
-        )
-        a.set_ylabel("$f_n$ [N]")
-        a.legend(loc="upper right", fontsize=8)
+
+    def __init__(self) -> None:
+        with style.context():
+            fig = Figure(figsize=(10.0, 9.0), dpi=72, layout="constrained")
+            FigureCanvasAgg(fig)
+            ax = fig.subplots(4, 2, sharex=True)
+            self.figure, self._ax = fig, ax
+            self._lines: dict[str, list] = {}
+            L = self._lines
+            L["e"], L["band"] = [], []
+            for k, lab in enumerate(("$e_x$ [mm]", r"$e_\theta$ [mrad]")):
+                a = ax[0, k]
+                L["e"] += a.plot([], [], color=style.ROLE["actual"])
+                L["band"] += [
+                    a.axhline(sgn, color=style.ROLE["bound"], ls="--", lw=1.0) for sgn in (1, -1)
+                ]
+                a.set_ylabel(lab)
+            a = ax[1, 0]
+            labels = (r"$f_{int,x}$ [N]", r"$f_{int,y}$ [N]", r"$m_{int,z}$ [N m]")
+            L["fint"] = [a.plot([], [], label=lab, lw=1.2)[0] for lab in labels]
+            a.set_ylabel("internal force")
+            a.legend(loc="upper right", fontsize=8, ncols=3, framealpha=1.0)
+            a = ax[1, 1]
+            L["fn"] = a.plot([], [], color=style.ROLE["actual"], label="$f_n$")
+            L["fn"] += a.plot(
+                [], [], color=style.ROLE["desired"], ls="--", lw=1.2, label="$f_{nd}$"
+            )
+            a.set_ylabel("$f_n$ [N]")
+            a.legend(loc="upper right", fontsize=8, framealpha=1.0)
+            L["s"], L["tmax"], L["treach"] = [], [], []
+            for col, idx, name in ((0, range(4), "f"), (1, range(4, 6), "p")):
+                a = ax[2, col]
+                L["s"] += [
+                    a.plot([], [], lw=1.0, label=f"$s_{{{name},{k % 4 + 1}}}$")[0] for k in idx
+                ]
+                for sgn in (1, -1):
+                    a.axhline(sgn, color=style.ROLE["bound"], ls="--", lw=1.0)
+                L["tmax"].append(
+                    _vline(a, color=style.ROLE["desired"], ls="-.", lw=1.0, label="$t_{max}$ (26)")
+                )
+                L["treach"].append(
+                    _vline(a, color=style.OKABE_ITO["bluish_green"], lw=1.0, label="reached")
+                )
+                a.set_ylabel(rf"$s_{{{name},i}} / \Delta_i$")
+                a.legend(loc="upper right", fontsize=7, ncols=3, framealpha=1.0)
+                for line in (L["tmax"][-1], L["treach"][-1]):
+                    line.set_visible(False)  # (after the legend took its handles)
+            L["tau"] = []
+            for col in (0, 1):
+                a = ax[3, col]
+                L["tau"] += [
+                    a.plot([], [], lw=1.0, label=rf"$\tau_{{{col + 1}{j + 1}}}$")[0]
+                    for j in range(3)
+                ]
+                a.set_ylabel(f"robot {col + 1} τ [N m]")
+                a.set_xlabel("t [s]")
+                a.legend(loc="upper right", fontsize=8, ncols=3, framealpha=1.0)
+            self._title = fig.suptitle("", fontsize=11)
+        self._laid_out = False
+
+    def update(
+        self,
+        result: SimResult,
+        t_max: float = math.nan,
+        t_reach: float = math.inf,
+        title: str = "Gain explorer",
+    ) -> Figure:
+        """Show ``result`` (with t_max (26) and the measured reaching time); returns the figure.
+
+        ``title`` heads the figure, followed by whether the run completed.
+        """
+        g = result.scenario.gains
+        # At most ~2000 points per curve: the image looks the same and draws several times faster.
+        result = _decimated(result, max(1, len(result.t) // 2000))
+        t, L = result.t, self._lines
+        prec = g.Delta_vector[4:] / g.Kp_vector * 1e3
+        for k in range(2):
+            L["e"][k].set_data(t, result.e_p[:, k] * 1e3)
+            L["band"][2 * k].set_ydata([prec[k]] * 2)
+            L["band"][2 * k + 1].set_ydata([-prec[k]] * 2)
+        for k in range(3):
+            L["fint"][k].set_data(t, result.f[:, k])
+        L["fn"][0].set_data(t, result.f[:, 3])
+        L["fn"][1].set_data(t, result.f_des[:, 3])
         sn = result.s / g.Delta_vector
-        for col, idx, name in ((0, range(4), "f"), (1, range(4, 6), "p")):
-            a = ax[2, col]
-            for k in idx:
-                a.plot(t, sn[:, k], lw=1.0, label=f"$s_{{{name},{k % 4 + 1}}}$")
-            for sgn in (1, -1):
-                a.axhline(sgn, color=style.ROLE["bound"], ls="--", lw=1.0)
-            _vlines(a, t_max, t_reach)
-            a.set_ylabel(rf"$s_{{{name},i}} / \Delta_i$")
-            a.legend(loc="upper right", fontsize=7, ncols=3)
-        for col in (0, 1):
-            a = ax[3, col]
-            for j in range(3):
-                a.plot(t, result.tau[:, 3 * col + j], lw=1.0, label=rf"$\tau_{{{col + 1}{j + 1}}}$")
-            a.set_ylabel(f"robot {col + 1} τ [N m]")
-            a.set_xlabel("t [s]")
-            a.legend(loc="upper right", fontsize=8, ncols=3)
-        title = "completed" if result.success else result.message
-        fig.suptitle(f"Gain explorer: {title}", fontsize=11)
-    return fig
+        for k in range(6):
+            L["s"][k].set_data(t, sn[:, k])
+        for line in L["tmax"]:
+            _place_vline(line, t_max)
+        for line in L["treach"]:
+            _place_vline(line, t_reach)
+        for j in range(6):
+            L["tau"][j].set_data(t, result.tau[:, j])
+        t_end = float(t[-1]) if len(t) > 1 and t[-1] > 0 else 1.0
+        self._ax[0, 0].set_xlim(0.0, t_end)  # shared by every panel
+        for a in self._ax.flat:
+            _autoscale(a)
+        outcome = "completed" if result.success else result.message
+        self._title.set_text(f"{title}: {outcome}")
+        return self.figure
+
+    def png(self) -> bytes:
+        """The figure as PNG. The layout is computed at the first call, then kept."""
+        canvas = self.figure.canvas
+        canvas.draw()  # one Agg render (savefig would render twice and re-encode slower)
+        if not self._laid_out:
+            self.figure.set_layout_engine("none")
+            self._freeze_legends(canvas)
+            self._laid_out = True
+        return _rgba_png(canvas)
+
+    def _freeze_legends(self, canvas: FigureCanvasAgg) -> None:
+        """Replace every legend by a picture of itself (its text never changes, and laying
+        out six legends is a quarter of a redraw). Legends are opaque, so the picture holds
+        no trace of the curves behind them."""
+        pixels = np.asarray(canvas.buffer_rgba())
+        height = pixels.shape[0]
+        renderer = canvas.get_renderer()
+        for ax in self._ax.flat:
+            leg = ax.get_legend()
+            if leg is None:
+                continue
+            box = leg.get_window_extent(renderer)
+            x0, x1 = int(math.floor(box.x0)), int(math.ceil(box.x1))
+            y0, y1 = int(math.floor(box.y0)), int(math.ceil(box.y1))
+            crop = pixels[height - y1 : height - y0, x0:x1].copy()
+            self.figure.figimage(crop, xo=x0, yo=y0, origin="upper", zorder=10)
+            leg.set_visible(False)
+
+
+def dashboard(
+    result: SimResult,
+    t_max: float = math.nan,
+    t_reach: float = math.inf,
+    title: str = "Gain explorer",
+) -> Figure:
+    """One new figure with the quantities of Figs. 3-8 for the explorer (4 x 2 panels).
+
+    See :class:`Dashboard`, which the explorer keeps and redraws in place.
+    """
+    return Dashboard().update(result, t_max, t_reach, title)
 
 
 def _png(fig: Figure) -> bytes:
@@ -284,8 +396,22 @@ def _png(fig: Figure) -> bytes:
     return buf.getvalue()
 
 
+def _rgba_png(canvas: FigureCanvasAgg) -> bytes:
+    """The canvas's last render as PNG (fast zlib level: the image is sent, not archived)."""
+    buf = io.BytesIO()
+    w_px, h_px = canvas.get_width_height(physical=True)
+    img = PIL.Image.frombuffer("RGBA", (w_px, h_px), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    img.convert("RGB").save(buf, format="png", compress_level=1)
+    return buf.getvalue()
+
+
 def explorer_update(
-    values: dict, base_scenario: Scenario | None = None, *, draw: bool = True
+    values: dict,
+    base_scenario: Scenario | None = None,
+    *,
+    draw: bool = True,
+    view: Dashboard | None = None,
+    title: str = "Gain explorer",
 ) -> ExplorerOutput:
     """Re-simulate with exactly the slider ``values`` and redraw; never raises for bad values.
 
@@ -297,6 +423,11 @@ def explorer_update(
         Default: the paper's.
     draw : bool
         Draw the dashboard and its PNG (False: only simulate, e.g. in tests).
+    view : Dashboard, optional
+        Redraw this dashboard in place (what the explorer does); default a new one.
+    title : str
+        Head of the figure's title; the gains that differ from the paper's follow it
+        (:func:`dualarm.views.plots.variant_label`), then the run's outcome.
 
     Returns
     -------
@@ -332,20 +463,29 @@ def explorer_update(
     out.t_reach = measured_reaching_time(result)
     head = "completed" if result.success else f"DIVERGED: {result.message}"
     reach = f"{out.t_reach:.3f} s" if math.isfinite(out.t_reach) else "not reached"
-    e_max = np.abs(result.e_p[len(result.t) // 2 :]).max(axis=0) if result.success else None
+    half = len(result.t) // 2
+    e_max = np.abs(result.e_p[half:]).max(axis=0) if result.success else None
     tail = (
         f"; max |e_x| = {e_max[0] * 1e3:.3g} mm, max |e_θ| = {e_max[1] * 1e3:.3g} mrad "
         "over the second half"
         if e_max is not None
         else ""
     )
+    if len(result.t):
+        err_fn = np.abs(result.e_f[:, 3])
+        tail += f"; max |f_n − f_nd| = {err_fn.max():.3g} N over the run"
+        if result.success:
+            tail += f", {err_fn[half:].max():.3g} N over the second half"
     note = " (s(0) = 0: no reaching phase)" if out.t_max == 0.0 else ""
     out.message = (
         f"{head}; t_max (26) = {out.t_max:.3f} s{note}; measured reaching time {reach}{tail}"
     )
     if draw and len(result.t) > 1:
-        out.figure = dashboard(result, out.t_max, out.t_reach)
-        out.png = _png(out.figure)
+        view = Dashboard() if view is None else view
+        variant = variant_label(scenario)
+        head_title = f"{title} ({variant})" if variant else f"{title} (the paper's gains)"
+        out.figure = view.update(result, out.t_max, out.t_reach, head_title)
+        out.png = view.png()
     out.elapsed = time.perf_counter() - t0
     out.timings["total"] = out.elapsed
     return out
@@ -406,12 +546,16 @@ class _SliderExplorer(w.VBox, Generic[_Out]):
         self.status = w.HTML(value="<i>not run yet</i>")
         self.reset_button = reset_button
         self.last: _Out | None = None
+        self._view = None  # the figure, made at the first update and then redrawn in place
         self._hold = False
         for s in self.sliders.values():
             s.observe(self._on_change, names="value")
         self.reset_button.on_click(lambda _b: self.reset())
         super().__init__([self._controls(), self.status, self.image])
         self.add_class(css_class)
+        # Every change re-runs Python: the static book greys this widget out and disables it
+        # (static-book.js, written by tools/vendor_assets.py).
+        self.add_class("dualarm-live-only")
         if run:
             self.update()
 
@@ -534,7 +678,9 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
         )
 
     def _compute(self, values: dict) -> ExplorerOutput:
-        return explorer_update(values, self.base_scenario)
+        if self._view is None:
+            self._view = Dashboard()
+        return explorer_update(values, self.base_scenario, view=self._view)
 
 
 def gain_explorer(
@@ -588,10 +734,19 @@ class StaticGrid(w.VBox):
         grid = [float(v) for v in grid]
         if not grid:
             raise ValueError("grid must hold at least one value")
-        self.outputs = [explorer_update({key: v, "t_final": t_final}, base) for v in grid]
+        spec = SLIDERS[key]
+        view = Dashboard()  # one figure, redrawn for each panel
+        self.outputs = [
+            explorer_update(
+                {key: v, "t_final": t_final},
+                base,
+                view=view,
+                title=f"Precomputed {spec.label} grid, panel {i + 1} of {len(grid)}",
+            )
+            for i, v in enumerate(grid)
+        ]
         panels = [_panel(out.message, out.ok, out.png) for out in self.outputs]
         self.stack = w.Stack(panels, selected_index=0)
-        spec = SLIDERS[key]
         self.selector = w.SelectionSlider(
             options=[(format(v, spec.fmt), v) for v in grid],
             index=0,
@@ -742,10 +897,75 @@ class ReachingOutput:
     elapsed: float = 0.0
 
 
+class ReachingView:
+    """The reaching explorer's figure (:func:`dualarm.views.plots.reaching_phase`), drawn
+    once and then redrawn in place: :meth:`update` moves the curves, the two vertical lines
+    and the legend's numbers, :meth:`png` renders it (Agg, 72 dpi).
+
+    Attributes
+    ----------
+    figure : matplotlib Figure
+    """
+
+    def __init__(self) -> None:
+        self.figure: Figure | None = None
+        self._laid_out = False
+
+    def update(self, result: SimResult, bound: ReachingBound, t_reach: float) -> Figure:
+        """Show ``result`` against ``bound`` (t_max (26), envelope (28)); returns the figure."""
+        if self.figure is None:
+            with style.context():
+                fig = Figure(figsize=(7.0, 3.6), dpi=72, layout="constrained")
+                FigureCanvasAgg(fig)
+                ax = fig.subplots()
+            # The first draw is the book's figure itself; later ones move its artists.
+            reaching_phase(result, bound, t_reach if math.isfinite(t_reach) else None, ax=ax)
+            self.figure, self._ax = fig, ax
+            self._lines = list(ax.get_lines())
+            if len(self._lines) == 4:  # no reaching-time line yet: add a hidden one
+                line = ax.axvline(0.0, color=style.OKABE_ITO["bluish_green"], lw=1.0)
+                line.set_visible(False)
+                self._lines.append(line)
+                ax.legend(loc="upper right", fontsize=9)
+            return fig
+        t = result.t
+        norm, env, envp, vmax, vreach = self._lines
+        norm.set_data(t, np.linalg.norm(result.s, axis=1))
+        for line, printed in ((env, False), (envp, True)):
+            e = reaching_envelope(t, bound, printed=printed)
+            line.set_data(t[e > 0], e[e > 0])
+        vmax.set_xdata([bound.t_max] * 2)
+        reached = bool(math.isfinite(t_reach))
+        vreach.set_visible(reached)
+        if reached:
+            vreach.set_xdata([t_reach] * 2)
+        texts = self._ax.get_legend().get_texts()
+        texts[3].set_text(f"$t_{{max}}$ = {bound.t_max:.3f} s (26)")
+        if len(texts) > 4:
+            texts[4].set_text(f"measured reaching {t_reach:.3f} s" if reached else "not reached")
+        self._ax.set_xlim(0.0, float(t[-1]))
+        self._ax.relim(visible_only=True)
+        self._ax.autoscale_view(scalex=False)
+        variant = variant_label(result.scenario)
+        title = "Reaching phase: $\\|s(t)\\|$ against the bound of Theorem 1"
+        self._ax.set_title(f"{title}\n{variant}" if variant else title, fontsize=10)
+        return self.figure
+
+    def png(self) -> bytes:
+        """The figure as PNG. The layout is computed at the first call, then kept."""
+        canvas = self.figure.canvas
+        canvas.draw()
+        if not self._laid_out:
+            self.figure.set_layout_engine("none")
+            self._laid_out = True
+        return _rgba_png(canvas)
+
+
 def reaching_update(
     values: dict,
     base_scenario: Scenario | None = None,
     *,
+    view: ReachingView | None = None,
     t_final: float | None = None,
     draw: bool = True,
 ) -> ReachingOutput:
@@ -767,6 +987,8 @@ def reaching_update(
         t_max, so the figure shows t_max).
     draw : bool
         Draw the figure and its PNG (False: numbers only).
+    view : ReachingView, optional
+        Redraw this figure in place (what the explorer does); default a new one.
 
     Returns
     -------
@@ -810,8 +1032,9 @@ def reaching_update(
         ok=bool(result.success and math.isfinite(t_reach)),
     )
     if draw and len(result.t) > 1:
-        out.figure = reaching_phase(result, bound, t_reach)
-        out.png = _png(out.figure)
+        view = ReachingView() if view is None else view
+        out.figure = view.update(result, bound, t_reach)
+        out.png = view.png()
     out.elapsed = time.perf_counter() - t0
     return out
 
@@ -849,7 +1072,9 @@ class ReachingExplorer(_SliderExplorer[ReachingOutput]):
         return w.VBox([*self.sliders.values(), self.reset_button])
 
     def _compute(self, values: dict) -> ReachingOutput:
-        return reaching_update(values, self.base_scenario)
+        if self._view is None:
+            self._view = ReachingView()
+        return reaching_update(values, self.base_scenario, view=self._view)
 
     def _check(self, values: dict) -> None:
         _check_reaching_values(values)
