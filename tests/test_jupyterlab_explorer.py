@@ -6,13 +6,17 @@ user's own settings kept out of the way. Headless Chromium opens JupyterLab in a
 its own (no tabs left by earlier tests), opens book/08_simulation.md as a notebook, runs it
 down to the explorer's cell, then moves the explorer's K_p slider with the keyboard (a release:
 the sliders have ``continuous_update=False``) and waits until the status line and the dashboard
-image change. The time from the key press to the new image is printed (``-s`` shows it) and
-bounded. No request and no websocket leaves 127.0.0.1; the kernels are shut down afterwards.
+image change. The dashboard is redrawn in place: the same ``<img>`` element gets the new
+picture. The time from the key press to the new image, and the kernel's own share of it (the
+status line's seconds: simulation and redraw), are printed (``-s`` shows them); the ceiling
+asserted is generous, since the machine is shared. No request and no websocket leaves
+127.0.0.1; the kernels are shut down afterwards.
 """
 
 from __future__ import annotations
 
 import contextlib
+import re
 import time
 
 import pytest
@@ -79,6 +83,7 @@ def _run_explorer(page, t_start: float) -> None:
     t_ran = time.monotonic() - t_start
     before = page.evaluate(_STATE)
     assert before["status"].startswith("completed"), before
+    page.evaluate("() => { document.querySelector('.dualarm-explorer img').dataset.mark = '1'; }")
     slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
     handle = slider.first.locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
@@ -93,10 +98,14 @@ def _run_explorer(page, t_start: float) -> None:
     )
     latency = time.monotonic() - t0
     after = page.evaluate(_STATE)
+    kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
     print(
         f"\nchapter opened and run down to the explorer in {t_ran:.1f} s; "
-        f"slider release -> redrawn dashboard in JupyterLab: {latency:.2f} s"
+        f"slider release -> redrawn dashboard in JupyterLab: {latency:.2f} s "
+        f"(in the kernel: {kernel.group(1) if kernel else '?'} s)"
     )
+    same = page.evaluate("() => document.querySelector('.dualarm-explorer img').dataset.mark")
+    assert same == "1"  # the same element, redrawn in place
     assert after["status"] != before["status"] or after["src"] != before["src"]
     assert after["status"].startswith("completed")
     assert slider.first.locator(".widget-readout").inner_text().strip() == "15.5"

@@ -1,0 +1,286 @@
+"""Browser tests of the static book's controls, offline (every request outside 127.0.0.1 fails).
+
+* The static explorer of chapter 7 (:mod:`dualarm.views.static_explorer`): its hooks, its
+  status line, the redraw time of a slider step, the page's weight, and that it works from
+  ``file://``.
+* No dead control that looks alive: on every page of the built book, every *enabled* widget
+  or explorer control changes what the reader sees. In scope are the controls inside the
+  page's content that belong to a cell's output: range inputs, ipywidgets sliders (their
+  ``role="slider"`` handles), buttons, selects. Out of scope are the theme's own controls
+  (search, navigation, mode and fullscreen toggles, download, the copy buttons of code cells,
+  the toggle buttons of hidden cells and dropdowns: they show, hide or copy page text by
+  design) and the controls inside iframes (the 3D replay's player, tested in
+  test_browser_simulation.py). A control counts as enabled unless it is disabled, inside an
+  ``inert`` subtree, hidden, or ``aria-disabled``. "What the reader sees" is the text, images
+  and canvas pixels of the control's cell output, minus the control's own readout.
+* The kernel-only widgets (class ``dualarm-live-only``) of chapters 1, 7 and 8 are greyed out
+  and inert, with their note above them.
+* The precomputed K_f panels state different force numbers for different K_f.
+
+The pages come from the session's book build (``built_html``, ``book_url`` in tests/conftest.py).
+"""
+
+from __future__ import annotations
+
+import statistics
+from pathlib import Path
+
+import pytest
+
+pytestmark = [pytest.mark.book, pytest.mark.browser]
+
+EXPLORER_PAGE = "book/07_reaching_time.html"
+LIVE_PAGES = ("book/01_problem.html", "book/07_reaching_time.html", "book/08_simulation.html")
+MAX_PAGE_BYTES = 10_000_000
+REDRAW_CEILING_MS = 250.0  # the budget is 100 ms; the ceiling leaves room for a loaded machine
+FRAME_CEILING_MS = 5000.0  # to the next animation frame: set by the compositor's load
+
+
+def _wait_explorer(page):
+    root = page.locator(".dualarm-static-explorer").first
+    root.wait_for(state="visible", timeout=60_000)
+    page.wait_for_function(
+        "el => el.querySelector('.dualarm-status').innerText.includes('t_max')",
+        arg=root.element_handle(),
+        timeout=30_000,
+    )
+    return root
+
+
+def _status(root) -> str:
+    return root.locator(".dualarm-status").inner_text()
+
+
+def test_static_explorer_hooks_status_and_switch_latency(offline_page, built_html, book_url):
+    assert (built_html / EXPLORER_PAGE).exists()
+    with offline_page(f"{book_url.rstrip('/')}/{EXPLORER_PAGE}") as page:
+        root = _wait_explorer(page)
+        sliders = root.locator('input[type="range"]')
+        labels = [sliders.nth(i).get_attribute("aria-label") for i in range(sliders.count())]
+        assert [lab[0] for lab in labels] == ["R", "ε", "Δ"], labels
+        for i in range(3):
+            assert int(sliders.nth(i).get_attribute("max")) >= 4  # at least 5 values each
+        first = _status(root)
+        for words in (
+            "R × 1 ",
+            "ε = 10,",
+            "Δ × 1:",
+            "max |e_x|",
+            "max |f_n − f_nd|",
+            "reaching time",
+        ):
+            assert words in first, (words, first)
+        assert "t_max (26)" in first
+        # Steps of the eps slider, each timed from the input event to the redrawn canvases
+        # (the uPlot commit runs in a microtask) and to the next animation frame.
+        times = page.evaluate(
+            """async (root) => {
+              const inp = root.querySelectorAll('input[type="range"]')[1];
+              const out = [];
+              for (let k = 0; k < 12; k++) {
+                inp.value = String(k % 5);
+                const t0 = performance.now();
+                inp.dispatchEvent(new Event('input', {bubbles: true}));
+                await Promise.resolve();
+                await new Promise(r => setTimeout(r, 0));
+                const t1 = performance.now();
+                await new Promise(r => requestAnimationFrame(() => r()));
+                out.push([t1 - t0, performance.now() - t0]);
+                await new Promise(r => setTimeout(r, 30));
+              }
+              return out;
+            }""",
+            root.element_handle(),
+        )
+        redraw = statistics.median(t[0] for t in times)
+        frame = statistics.median(t[1] for t in times)
+        print(
+            f"\nstatic explorer, slider step: redrawn in {redraw:.1f} ms (median of 12, "
+            f"max {max(t[0] for t in times):.1f}); input to next animation frame "
+            f"{frame:.1f} ms (median)"
+        )
+        assert redraw <= REDRAW_CEILING_MS
+        assert frame <= FRAME_CEILING_MS
+        last = _status(root)
+        assert last != first and "ε = 1," in last  # the last step: index 11 % 5 = 1
+        assert page.outside == []
+
+
+def test_static_explorer_page_weight(offline_page, built_html, book_url):
+    with offline_page(f"{book_url.rstrip('/')}/{EXPLORER_PAGE}") as page:
+        _wait_explorer(page)
+        page.wait_for_load_state("networkidle")
+        sizes = page.evaluate(
+            """() => {
+              const nav = performance.getEntriesByType('navigation')[0];
+              const res = performance.getEntriesByType('resource');
+              return [nav.decodedBodySize, res.reduce((a, r) => a + r.decodedBodySize, 0)];
+            }"""
+        )
+    html_bytes = (built_html / EXPLORER_PAGE).stat().st_size
+    total = sizes[0] + sizes[1]
+    print(
+        f"\npage {EXPLORER_PAGE}: HTML {html_bytes / 1e6:.2f} MB, with everything it loads "
+        f"{total / 1e6:.2f} MB"
+    )
+    assert sizes[0] == html_bytes
+    assert total <= MAX_PAGE_BYTES
+
+
+def test_static_explorer_works_from_file_url(offline_page, built_html):
+    url = (built_html / EXPLORER_PAGE).resolve().as_uri()
+    with offline_page(url) as page:
+        root = _wait_explorer(page)
+        before = _status(root)
+        delta = root.locator('input[aria-label^="Δ"]')
+        delta.focus()
+        page.keyboard.press("ArrowRight")  # Delta x 1 -> x 2
+        page.wait_for_function(
+            "([el, old]) => el.querySelector('.dualarm-status').innerText !== old",
+            arg=[root.element_handle(), before],
+            timeout=10_000,
+        )
+        assert "Δ × 2" in _status(root)
+        assert page.outside == []
+
+
+# --- item: no dead control that looks alive -------------------------------------------------
+
+_CONTROLS = """
+() => {
+  const article = document.querySelector('article') || document.querySelector('main');
+  if (!article) return 0;
+  const all = article.querySelectorAll(
+    'input, button, select, textarea, [role="slider"], [role="button"]');
+  let n = 0;
+  for (const el of all) {
+    const themed = el.closest('.copybtn, .toggle-button, .headerlink, summary, .dropdown,'
+      + ' .toggle-hidden, .cell_input, .sd-dropdown, .admonition.toggle');
+    const inOutput = el.closest('.cell_output, .output');
+    const enabled = !el.disabled && !el.closest('[inert]') && el.offsetParent !== null
+      && el.getAttribute('aria-disabled') !== 'true';
+    if (themed || !inOutput || !enabled) continue;
+    el.dataset.dualarmProbe = String(n++);
+  }
+  return n;
+}
+"""
+
+_VIEW = """
+(probe) => {
+  const el = document.querySelector(`[data-dualarm-probe="${probe}"]`);
+  const box = el.closest('.cell_output') || el.closest('.output');
+  const own = el.closest('.widget-slider, .dse-slider, .widget-hslider, label');
+  const readout = own ? own.querySelector('.widget-readout, .dse-readout, output') : null;
+  if (readout) readout.style.visibility = 'hidden';
+  const text = box.innerText;
+  if (readout) readout.style.visibility = '';
+  const hash = (s) => {
+    let h = 0;
+    for (let i = 0; i < s.length; i++) h = (h * 31 + s.charCodeAt(i)) | 0;
+    return h;
+  };
+  const shown = (e) => e.offsetParent !== null && e.getBoundingClientRect().width > 0;
+  const imgs = [...box.querySelectorAll('img')].filter(shown).map(i => hash(i.src));
+  const canv = [...box.querySelectorAll('canvas')].filter(shown).map(c => hash(c.toDataURL()));
+  return JSON.stringify([hash(text), imgs, canv]);
+}
+"""
+
+
+def _book_pages(built_html: Path) -> list[str]:
+    skip = ("_static", "_sources", "reports", "genindex", "search", "_images")
+    pages = []
+    for f in sorted(built_html.rglob("*.html")):
+        rel = f.relative_to(built_html).as_posix()
+        if not any(part in rel for part in skip):
+            pages.append(rel)
+    return pages
+
+
+def _settle(page) -> None:
+    page.wait_for_timeout(250)
+    page.evaluate("() => new Promise(r => requestAnimationFrame(() => r()))")
+
+
+def test_every_enabled_control_changes_what_the_reader_sees(offline_page, built_html, book_url):
+    pages = _book_pages(built_html)
+    assert "book/08_simulation.html" in pages and len(pages) > 10
+    checked, dead = [], []
+    for rel in pages:
+        with offline_page(f"{book_url.rstrip('/')}/{rel}") as page:
+            page.wait_for_load_state("networkidle")
+            page.wait_for_timeout(1500)  # the widget manager renders after the load
+            n = page.evaluate(_CONTROLS)
+            for k in range(n):
+                el = page.locator(f'[data-dualarm-probe="{k}"]')
+                el.scroll_into_view_if_needed()
+                before = page.evaluate(_VIEW, str(k))
+                tag = el.evaluate("e => e.tagName + (e.type ? ':' + e.type : '')")
+                if tag.startswith("BUTTON") or tag == "INPUT:button":
+                    el.click()
+                    _settle(page)
+                    changed = page.evaluate(_VIEW, str(k)) != before
+                else:
+                    el.focus()
+                    page.keyboard.press("ArrowRight")
+                    _settle(page)
+                    changed = page.evaluate(_VIEW, str(k)) != before
+                    if not changed:  # at the end of its range: go the other way
+                        page.keyboard.press("ArrowLeft")
+                        page.keyboard.press("ArrowLeft")
+                        _settle(page)
+                        changed = page.evaluate(_VIEW, str(k)) != before
+                checked.append((rel, k, tag))
+                if not changed:
+                    dead.append((rel, k, tag))
+            assert page.outside == [], (rel, page.outside)
+    print(f"\n{len(checked)} enabled controls on {len(pages)} pages, {len(dead)} dead")
+    assert len(checked) >= 5  # the static grids and the static explorer
+    assert dead == []
+
+
+def test_kernel_only_widgets_are_greyed_out_and_inert(offline_page, built_html, book_url):
+    for rel in LIVE_PAGES:
+        with offline_page(f"{book_url.rstrip('/')}/{rel}") as page:
+            live = page.locator(".dualarm-live-only").first
+            live.wait_for(state="attached", timeout=60_000)
+            page.wait_for_function(
+                "() => [...document.querySelectorAll('.dualarm-live-only')]"
+                ".every(e => e.hasAttribute('inert') && e.querySelector('.widget-slider'))",
+                timeout=30_000,
+            )
+            facts = page.evaluate(
+                """() => [...document.querySelectorAll('.dualarm-live-only')].map(w => {
+                  const s = w.querySelector('.widget-slider');
+                  const h = w.querySelector('.noUi-handle');
+                  const note = w.closest('.cell').previousElementSibling;
+                  return {opacity: Number(getComputedStyle(s).opacity),
+                          tabindex: h ? h.getAttribute('tabindex') : '-1',
+                          note: note ? note.innerText : ''};
+                })"""
+            )
+            assert facts, rel
+            for f in facts:
+                assert f["opacity"] < 0.6 and f["tabindex"] == "-1", (rel, f)
+                assert "greyed out" in f["note"], (rel, f)
+            assert page.outside == []
+
+
+def test_kf_panels_state_their_own_force_numbers(offline_page, built_html, book_url):
+    with offline_page(f"{book_url.rstrip('/')}/book/08_simulation.html") as page:
+        grid = page.locator(".dualarm-static-grid").first
+        grid.wait_for(state="visible", timeout=60_000)
+        handle = grid.locator(".noUi-handle").first
+        lines = []
+        for step in range(4):  # K_f = 0.005, 0.01, 0.02, 0.045
+            if step:
+                handle.focus()
+                page.keyboard.press("ArrowRight")
+                page.wait_for_timeout(300)
+            shown = grid.locator(".widget-html-content").filter(visible=True)
+            text = " ".join(t for t in shown.all_inner_texts() if t.strip())
+            lines.append(text)
+        assert all("max |f_n − f_nd| =" in line for line in lines), lines
+        assert len(set(lines)) == 4, lines
+        assert page.outside == []
