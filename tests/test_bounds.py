@@ -118,11 +118,11 @@ def test_controller_inputs_rebuild_the_torque_the_controller_applied():
     """The inputs switching_amplitude_along rebuilds from the samples give back tau[k] through
     the law (33) itself, so its delta T is the one the controller used."""
     from dualarm.bounds import controller_inputs, switching_amplitude_along
-    from dualarm.simulate import controller_arrays
+    from dualarm.simulate import controller_data
     from dualarm.vsc import control_torque
 
     run = simulate(SC, 0.05)
-    ctrl = controller_arrays(SC)
+    ctrl = controller_data(SC)
     for k in (0, 7, len(run.t) - 1):
         tau, s = control_torque(*controller_inputs(run, k), ctrl)
         assert np.allclose(tau, run.tau[k], rtol=1e-9, atol=1e-9)

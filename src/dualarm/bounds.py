@@ -33,7 +33,7 @@ from dualarm.reduced import (
     transformation_jacobian,
 )
 from dualarm.scenario import Scenario, desired_motion
-from dualarm.simulate import SimResult, controller_arrays, initial_plant_state
+from dualarm.simulate import SimResult, controller_data, initial_plant_state
 from dualarm.vsc import disturbance_bound_from_grasps, equivalent_velocities, uncertainty_bound
 
 __all__ = [
@@ -356,7 +356,7 @@ def controller_inputs(result: SimResult, k: int) -> tuple:
     q, qd = result.q[k], result.qd[k]
     A = joint_kinematics(q, qd, lengths, geom)[3]
     pd = A[0] @ qd[:3]  # object velocity (5), seen from robot 1
-    rpd, rpd_dot, rpd_ddot = desired_motion(
+    rp_d, rp_d_dot, rp_d_ddot = desired_motion(
         float(result.t[k]), sc.trajectory.vector, float(geom[2])
     )
     rp = result.p[k, [0, 2]]
@@ -367,9 +367,9 @@ def controller_inputs(result: SimResult, k: int) -> tuple:
         pd[[0, 2]],
         result.f[k],
         result.int_ef[k],
-        rpd,
-        rpd_dot,
-        rpd_ddot,
+        rp_d,
+        rp_d_dot,
+        rp_d_ddot,
         result.f_des[k],
         lengths,
         geom,
@@ -383,16 +383,17 @@ def switching_amplitude_along(result: SimResult) -> np.ndarray:
     law (24) uses.
     """
     sc = result.scenario
-    _, delta_beta, df_arm, df_obj, _, _, _, Kf, Kp, _ = controller_arrays(sc)
+    ctrl = controller_data(sc)
+    delta_beta, df_arm, df_obj, Kf, Kp = ctrl.delta_beta, ctrl.df_arm, ctrl.df_obj, ctrl.Kf, ctrl.Kp
     out = np.empty((len(result.t), 6))
     for k in range(len(result.t)):
-        q, qd, rp, rp_dot, f_m, int_ef, rpd, rpd_dot, rpd_ddot, fd, lengths, geom = (
+        q, qd, rp, rp_dot, f_m, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom = (
             controller_inputs(result, k)
         )
         _, Jq_inv, Jqd, A, Ad = joint_kinematics(q, qd, lengths, geom)
-        ep, ep_dot = rp - rpd, rp_dot - rpd_dot
+        ep, ep_dot = rp - rp_d, rp_dot - rp_d_dot
         rd_eq, rdd_eq = equivalent_velocities(
-            int_ef, f_m - fd, ep, ep_dot, rpd_dot, rpd_ddot, Kf, Kp
+            int_ef, f_m - f_d, ep, ep_dot, rp_d_dot, rp_d_ddot, Kf, Kp
         )
         Y_r = reduced_regressor_from_grasps(
             Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom

@@ -73,7 +73,7 @@ def variant_label(scenario: Scenario) -> str:
     gains, paper_gains = scenario.gains, paper.gains
     for name, sym in _GAIN_SYMBOLS.items():
         mine, theirs = (
-            np.asarray(getattr(g, name), float),
+            np.asarray(getattr(gains, name), float),
             np.asarray(getattr(paper_gains, name), float),
         )
         if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
