@@ -402,7 +402,7 @@ def reaching_time_for_R_scale(scale: float) -> float:
 
 def check_reaching_gain_design(scale) -> CheckResult:
     """A factor c for R = c R_paper such that t_max of (26) <= 0.2 s for the 5 cm initial error,
-    confirmed by a 1.5 s simulation that keeps the guaranteed precision after 1 s."""
+    confirmed by a 1.5 s simulation that keeps the box precision after 1 s."""
     c = _as_float(scale, "a number: the factor c of R = c R_paper")
     if isinstance(c, CheckResult):
         return c
@@ -431,7 +431,7 @@ def check_reaching_gain_design(scale) -> CheckResult:
     if ratio > 1.0:
         return CheckResult(
             False,
-            f"The run completes, but uses {ratio:.0%} of the guaranteed precision after 1 s.",
+            f"The run completes, but uses {ratio:.0%} of the box precision after 1 s.",
         )
     return CheckResult(
         True,
