@@ -44,10 +44,13 @@ __all__ = [
     "hybrid_torque",
 ]
 
-#: Controller codes, as the compiled loop sees them.
+#: Code of the VSC law (24), as the compiled loop sees it.
 VSC = 0
+#: Code of the law (24) without its robust terms, with the estimate beta_hat.
 NOMINAL = 1
+#: Code of the law (24) without its robust terms, with the true beta.
 EXACT = 2
+#: Code of the hybrid position/force controller.
 HYBRID = 3
 
 #: The valid values of :attr:`dualarm.Scenario.controller`, and their codes.

@@ -385,7 +385,8 @@ def check_delayed_force_limit(k_limit, paper_still_converges) -> CheckResult:
 # Reaching: a reaching gain R that meets a reaching-time specification
 # --------------------------------------------------------------------------------------------
 
-T_REACH_SPEC = 0.2  # s, the guaranteed reaching time asked for
+#: s, the bound on the reaching time (26) the exercise asks for.
+T_REACH_SPEC = 0.2
 
 
 def _scaled_R(scale: float, initial_error=(0.05, 0.0)):
@@ -444,8 +445,10 @@ def check_reaching_gain_design(scale) -> CheckResult:
 # Boundary layer: Delta and K_p for a precision specification
 # --------------------------------------------------------------------------------------------
 
-PRECISION_SPEC = 1.5e-3  # m, guaranteed and achieved |e_x| after the transient
-KP_MAX = 30.0  # 1/s, the largest K_p,x the exercise allows
+#: m, the box precision asked for, and the |e_x| a run must achieve after the transient.
+PRECISION_SPEC = 1.5e-3
+#: 1/s, the largest K_p,x the exercise allows.
+KP_MAX = 30.0
 
 
 def check_precision_design(Delta_x, Kp_x) -> CheckResult:
@@ -498,7 +501,8 @@ def check_precision_design(Delta_x, Kp_x) -> CheckResult:
 # Robustness: the box a tool of unknown mass needs
 # --------------------------------------------------------------------------------------------
 
-TOOL_MASS_MAX = 2.0  # kg, the heaviest tool of the exercise
+#: kg, the heaviest tool of the exercise.
+TOOL_MASS_MAX = 2.0
 
 
 def tool_uncertainty(m_max: float = TOOL_MASS_MAX) -> np.ndarray:

@@ -67,7 +67,9 @@ __all__ = [
 #: The grid, log-spaced: factors on the base R (so on lambda_min(R)), values of eps, factors
 #: on the base boundary layer Delta. 5 x 5 x 5 = 125 runs.
 GRID_R_SCALE = (0.25, 0.5, 1.0, 2.0, 4.0)
+#: The values of eps in the grid, log-spaced.
 GRID_EPS = (0.1, 1.0, 10.0, 100.0, 1000.0)
+#: The factors on the base boundary layer Delta in the grid, log-spaced.
 GRID_DELTA_SCALE = (0.25, 0.5, 1.0, 2.0, 4.0)
 
 #: Simulated time, s: the object's way from the left over the top of the circle to the right.
