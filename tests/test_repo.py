@@ -42,7 +42,7 @@ PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
 PACKAGE = ROOT / "src" / "dualarm"
 
 #: import name -> distribution name, where they differ
-DISTRIBUTION = {"IPython": "ipython", "sklearn": "scikit-learn", "yaml": "pyyaml"}
+DISTRIBUTION = {"IPython": "ipython", "PIL": "pillow", "sklearn": "scikit-learn", "yaml": "pyyaml"}
 
 #: the extras each layer of the package may draw on (imports run teaching -> views/checks -> core)
 LAYER_EXTRAS = {"views": {"views"}, "checks": {"checks"}, "teaching": {"views", "checks"}}

@@ -20,6 +20,7 @@
 from __future__ import annotations
 
 import importlib
+import re
 from pathlib import Path
 from typing import Any
 
@@ -121,6 +122,22 @@ def skip_namedtuple_aliases(app, what, name, obj, skip, options):
     return True if doc.startswith("Alias for field number") else None
 
 
+_LITERAL = re.compile(r"(``.*?``|:math:`[^`]*`|`[^`]*`_?)")
+
+
+def escape_bars(app, what, name, obj, options, lines) -> None:
+    """``autodoc-process-docstring``: the docstrings write absolute values and norms the way the
+    paper does, ``|s_i|``, which reStructuredText would read as substitution references; escape
+    every ``|`` outside literals, roles and math."""
+    for i, line in enumerate(lines):
+        if "|" not in line:
+            continue
+        parts = _LITERAL.split(line)
+        lines[i] = "".join(
+            part if k % 2 else part.replace("|", "\\|") for k, part in enumerate(parts)
+        )
+
+
 STATIC = Path(__file__).parent / "static"
 
 
@@ -135,4 +152,5 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.add_autodocumenter(KernelDocumenter)
     app.connect("missing-reference", resolve_short_reference)
     app.connect("autodoc-skip-member", skip_namedtuple_aliases)
+    app.connect("autodoc-process-docstring", escape_bars)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

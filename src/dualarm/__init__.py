@@ -3,7 +3,7 @@
 
 The public names used from outside (kept stable): :func:`arm_dynamics` (Eq. (34) for one arm),
 :func:`paper_scenario`, :func:`simulate` and :class:`SimResult` (Section IV), and
-:func:`reaching_time_bound` (Eqs. (26)-(27)).
+:func:`dualarm.bounds.reaching_time_bound` (Eqs. (26)-(27)).
 """
 
 __version__ = "0.1.0"

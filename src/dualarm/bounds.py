@@ -232,7 +232,7 @@ def reaching_time_bound(
         Properties 4 and 7 as printed ("paper"; its k_q'' is not an
         upper bound of M, so neither is its k_r'').
     qs : ndarray (n, 6), optional
-        Configurations to take the extremes over, 1 <= n <= :data:`MAX_CONFIGURATIONS`;
+        Configurations to take the extremes over, 1 <= n <= ``MAX_CONFIGURATIONS``;
         default :func:`path_configurations`.
 
     Raises

@@ -746,7 +746,7 @@ def simulate_batch(
     progress : callable, optional
         ``progress(done, total)`` after each chunk, with the number of runs done so far.
     chunk : int, optional
-        Runs per chunk; default all in one call, or :data:`DEFAULT_CHUNK` when ``executor`` or
+        Runs per chunk; default all in one call, or ``DEFAULT_CHUNK`` when ``executor`` or
         ``progress`` is given.
 
     Returns

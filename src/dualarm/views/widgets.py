@@ -387,7 +387,7 @@ def dashboard(
 ) -> Figure:
     """One new figure with the quantities of Figs. 3-8 for the explorer (4 x 2 panels).
 
-    See :class:`Dashboard`, which the explorer keeps and redraws in place.
+    See ``Dashboard``, which the explorer keeps and redraws in place.
     """
     return Dashboard().update(result, t_max, t_reach, title)
 
@@ -727,7 +727,7 @@ def _check_t_final(t_final) -> float:
 
 
 def _check_grid_size(name: str, *grids) -> None:
-    """Each grid a sequence (not a string), the panels at most :data:`MAX_PANELS`."""
+    """Each grid a sequence (not a string), the panels at most ``MAX_PANELS``."""
     n = 1
     for grid in grids:
         if isinstance(grid, (str, bytes)) or not hasattr(grid, "__len__"):
@@ -825,7 +825,7 @@ def static_grid(
     Every other value stays at ``base_scenario``'s (default: the paper's). The switch is a
     front-end link, so it keeps working in the static HTML book, where no kernel can re-run a
     simulation; each panel shows the dashboard and the message of :func:`explorer_update`.
-    ``grid`` holds 1 to :data:`MAX_PANELS` finite values; ``t_final`` lies in (0, 8] s.
+    ``grid`` holds 1 to ``MAX_PANELS`` finite values; ``t_final`` lies in (0, 8] s.
     """
     if not isinstance(key, str):
         raise TypeError(f"key must be one of {list(SLIDERS)}, got {key!r}")
@@ -1253,7 +1253,7 @@ def reaching_grid(
     Delta_scale : float in (0, inf)
         Factor on the base Delta, the same for every panel.
 
-    At most :data:`MAX_PANELS` pairs.
+    At most ``MAX_PANELS`` pairs.
     """
     _check_grid_size("R_scale x eps", R_scale, eps)
     _check_factory(base_scenario, "base_scenario")
