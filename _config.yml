@@ -131,6 +131,9 @@ sphinx:
         data-jupyter-widgets-cdn: "_static/widgets-cdn-disabled/"
     # tools/vendor_assets.py: greys out and disables the widgets that need a kernel.
     html_js_files: [static-book.js]
+    # No module index: the API reference has a page per module, and the index's collapse icons
+    # are images without alt text.
+    html_domain_indices: false
     html_context:
       default_mode: light
     html_theme_options:

@@ -62,7 +62,7 @@ def test_pages_load_nothing_from_other_hosts(built_html):
 def test_vendored_assets_are_in_the_book(built_html):
     static = built_html / "_static"
     manifest = json.loads((static / "MANIFEST.json").read_text())
-    assert set(manifest["npm"]) == {"mathjax", "requirejs", "html-manager"}
+    assert set(manifest["npm"]) == {"mathjax", "requirejs", "html-manager", "uplot"}
     for rel in (
         "mathjax/es5/tex-chtml.js",
         "requirejs/require.js",

@@ -64,7 +64,7 @@ def test_static_grid_switches_without_kernel(page):
     grid = page.locator(".dualarm-static-grid").first
     grid.wait_for(state="visible", timeout=30_000)
     first = _grid_message(grid)
-    assert first.startswith("completed")
+    assert first.startswith("✓ ok: completed")
     img = grid.locator("img.widget-image")
     src0 = img.first.get_attribute("src")
     handle = grid.locator(".noUi-handle").first

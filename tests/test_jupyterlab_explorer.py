@@ -82,7 +82,7 @@ def _run_explorer(page, t_start: float) -> None:
     )
     t_ran = time.monotonic() - t_start
     before = page.evaluate(_STATE)
-    assert before["status"].startswith("completed"), before
+    assert before["status"].startswith("✓ ok: completed"), before
     page.evaluate("() => { document.querySelector('.dualarm-explorer img').dataset.mark = '1'; }")
     slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
     handle = slider.first.locator(".noUi-handle")
@@ -107,7 +107,7 @@ def _run_explorer(page, t_start: float) -> None:
     same = page.evaluate("() => document.querySelector('.dualarm-explorer img').dataset.mark")
     assert same == "1"  # the same element, redrawn in place
     assert after["status"] != before["status"] or after["src"] != before["src"]
-    assert after["status"].startswith("completed")
+    assert after["status"].startswith("✓ ok: completed")
     assert slider.first.locator(".widget-readout").inner_text().strip() == "15.5"
     assert latency < 60.0
     assert page.outside == []

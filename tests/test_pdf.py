@@ -8,6 +8,7 @@ keep the suite short, and the table of contents is checked to list every built p
 from __future__ import annotations
 
 import importlib.util
+from concurrent.futures import ThreadPoolExecutor
 import re
 import sys
 from pathlib import Path
@@ -45,7 +46,10 @@ def test_page_order_lists_every_built_page(built_html):
 @pytest.fixture(scope="module")
 def printed(built_html, tmp_path_factory):
     out = tmp_path_factory.mktemp("pdf") / "sample.pdf"
-    reports = _build_pdf().print_book(built_html, out, SAMPLE)
+    # a thread of its own: playwright's sync API refuses to run where the browser fixtures of
+    # the other tests keep an asyncio loop running
+    with ThreadPoolExecutor(1) as pool:
+        reports = pool.submit(_build_pdf().print_book, built_html, out, SAMPLE).result()
     return out, reports
 
 

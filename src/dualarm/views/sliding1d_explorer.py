@@ -244,6 +244,8 @@ class LiveExplorer1D(w.VBox):
             children.insert(0, note)
         super().__init__(children)
         self.add_class("dualarm-sliding1d-live")
+        # kernel-only: the static book greys it out and makes it inert (tools/vendor_assets.py)
+        self.add_class("dualarm-live-only")
         self.update()
 
     def values(self) -> dict:
