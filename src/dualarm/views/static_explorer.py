@@ -155,7 +155,7 @@ class ExplorerData:
     runs : list of RunSummary
         In the order of ``itertools.product(R_scale, eps, Delta_scale)``.
     curves : list of ndarray (len(SERIES), M)
-        Each run's curves in the units of :data:`SERIES` (s_i divided by Delta_i); nan after
+        Each run's curves in the units of ``SERIES`` (s_i divided by Delta_i); nan after
         a run stopped.
     seconds : dict
         Wall time of the steps: "simulate", "bounds", "total".
