@@ -10,21 +10,32 @@ from pathlib import Path
 import pytest
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
-FENCE = re.compile(r"^(`{3,}|:{3,})")
+FENCE = re.compile(r"^(`{3,}|:{3,})(.*)$")
 BULLET = re.compile(r"^[-+*] ")
+#: Directives whose body is not Markdown prose (code, display math, reStructuredText).
+VERBATIM = ("{code-cell}", "{math}", "{eval-rst}", "{raw}")
 
 
 def broken_inline_math(text: str) -> list[int]:
-    """Line numbers (1-based) that start a list item while an inline $...$ is still open."""
-    bad, in_fence, open_dollar = [], False, False
+    """Line numbers (1-based) that start a list item while an inline $...$ is still open.
+
+    Fenced code and display math are skipped; the bodies of other directives (proofs, exercises,
+    solutions, notes) are Markdown and are checked like the rest.
+    """
+    bad, fences, open_dollar = [], [], False
     for n, line in enumerate(text.splitlines(), 1):
-        if FENCE.match(line.strip()):
-            in_fence, open_dollar = not in_fence, False
-            continue
-        if in_fence or line.strip().startswith("$$"):
+        stripped = line.strip()
+        fence = FENCE.match(stripped)
+        if fence:
+            marker, info = fence.group(1), fence.group(2).strip()
+            if fences and not info and marker == fences[-1][0]:
+                fences.pop()
+            elif not (fences and fences[-1][1]):
+                verbatim = not info.startswith("{") or info.split()[0] in VERBATIM
+                fences.append((marker, verbatim))
             open_dollar = False
             continue
-        if not line.strip():
+        if (fences and fences[-1][1]) or not stripped or stripped.startswith("$$"):
             open_dollar = False
             continue
         if open_dollar and BULLET.match(line):
@@ -37,6 +48,10 @@ def broken_inline_math(text: str) -> list[int]:
 def test_the_check_sees_a_broken_formula():
     assert broken_inline_math("text $a - b\n- c$ more\n") == [2]
     assert broken_inline_math("text $a - b$\n- a real bullet\n") == []
+    proof = "```{prf:proof}\nSo $a = b\n- c$.\n```\n"
+    assert broken_inline_math(proof) == [3]
+    code = "```{code-cell} ipython3\nx = '$a'\n- 1\n```\n"
+    assert broken_inline_math(code) == []
 
 
 @pytest.mark.parametrize("chapter", sorted(BOOK.glob("*.md")), ids=lambda p: p.name)
