@@ -291,3 +291,18 @@ def test_reaching_grid_has_one_panel_per_pair():
     targets = [link.target for link in grid.links[1:]]
     assert targets == [(inner, "selected_index") for inner in grid.stack.children]
     assert all(link.source == (grid.eps_selector, "index") for link in grid.links[1:])
+
+
+def test_pose_slider_redraws_the_pose_on_the_circle_and_is_live_only():
+    from dualarm.plant import manifold_state
+    from dualarm.views.widgets import pose_slider
+
+    ui = pose_slider(x=0.2)
+    assert "dualarm-live-only" in ui._dom_classes
+    slider = ui.children[0]
+    assert slider.value == 0.2 and (slider.min, slider.max) == (-0.6, 0.6)
+    system = paper_scenario().system
+    q, _ = manifold_state([0.2, -np.arcsin(0.2 / 0.7)], [0.0, 0.0], system.lengths, system.geom)
+    assert np.all(np.isfinite(q))
+    with pytest.raises(ValueError, match="x"):
+        pose_slider(x=0.9)

@@ -41,6 +41,7 @@ __all__ = [
     "ReachingBound",
     "path_configurations",
     "inertia_bounds",
+    "reaching_time",
     "reaching_time_bound",
     "reaching_envelope",
     "measured_reaching_time",
@@ -217,6 +218,12 @@ def initial_switching_function(scenario: Scenario) -> tuple[np.ndarray, np.ndarr
     return s0, q0
 
 
+def reaching_time(c3: float, c4: float, V0: float) -> float:
+    """t_max = (2 / c3) ln(1 + (c3 / c4) sqrt(V0)) of (26): the time by which V reaches zero
+    when V' <= -c3 V - c4 sqrt(V) (27), from V(0) = V0."""
+    return (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+
+
 def reaching_time_bound(
     scenario: Scenario, method: str = "path", qs: np.ndarray | None = None
 ) -> ReachingBound:
@@ -263,7 +270,7 @@ def reaching_time_bound(
     system = scenario.system
     H0 = reduced_dynamics(q0, np.zeros(6), system.beta, system.lengths, system.geom)[0]
     V0 = 0.5 * float(s0 @ H0 @ s0)
-    t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+    t_max = reaching_time(c3, c4, V0)
     if not (k_lo > 0.0 and np.isfinite(k_hi) and np.isfinite(V0) and t_max >= 0.0):
         raise ValueError(
             f"qs: H is not positive definite and bounded over these configurations (k_r' = "
@@ -464,7 +471,7 @@ def scaled_reaching_time_bound(
     s0, q0 = initial_switching_function(scenario)
     H0 = reduced_dynamics(q0, np.zeros(6), sys.beta, sys.lengths, sys.geom)[0]
     V0 = 0.5 * float(s0 @ H0 @ s0)
-    t_max = (2.0 / c3) * np.log1p((c3 / c4) * np.sqrt(V0))
+    t_max = reaching_time(c3, c4, V0)
     return ReachingBound(
         t_max=float(t_max),
         c3=float(c3),

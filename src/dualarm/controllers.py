@@ -28,8 +28,14 @@ import numpy as np
 from dualarm._jit import kernel
 from dualarm._linalg import dot
 from dualarm.closed_chain import chain_regressor_from_grasps
-from dualarm.reduced import joint_kinematics, reduced_regressor_from_grasps
-from dualarm.vsc import ControllerData, control_torque, equivalent_velocities, switching_function
+from dualarm.reduced import joint_kinematics
+from dualarm.vsc import (
+    ControllerData,
+    control_torque,
+    equivalent_motion_regressor,
+    joint_torque,
+    switching_function,
+)
 
 __all__ = [
     "VSC",
@@ -111,18 +117,6 @@ def controller_torque(
     )
 
 
-@kernel
-def _joint_torque(Jq: np.ndarray, T: np.ndarray) -> np.ndarray:
-    """tau = J_q^T T (6,), the joint torque of a task-space force T (19), written out."""
-    tau = np.empty(6)
-    for i in range(6):
-        acc = 0.0
-        for j in range(6):
-            acc += Jq[j, i] * T[j]
-        tau[i] = acc
-    return tau
-
-
 @kernel(inline=False)
 def nominal_torque(
     q: np.ndarray,
@@ -150,23 +144,13 @@ def nominal_torque(
     Parameters and returns as :func:`dualarm.vsc.control_torque` (``kin`` is computed here
     when not given).
     """
-    if kin is None:
-        kin = joint_kinematics(q, qd, lengths, geom)
-    Jq, Jq_inv, Jqd, A, Ad = kin
-    ef = f_meas - f_d
-    ep = rp - rp_d
-    ep_dot = rp_dot - rp_d_dot
-    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
-    rd_eq, rdd_eq = equivalent_velocities(
-        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, ctrl.Kf, ctrl.Kp
-    )
-    Y_r, _, _ = reduced_regressor_from_grasps(
-        Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
+    kin, s, Y_r = equivalent_motion_regressor(
+        q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom, ctrl, kin
     )
     T = dot(Y_r, ctrl.beta_hat) - dot(ctrl.R, s)
     for i in range(4):
         T[i] += f_meas[i]  # + B f
-    return _joint_torque(Jq, T), s
+    return joint_torque(kin[0], T), s
 
 
 @kernel
@@ -225,7 +209,7 @@ def hybrid_torque(
         T[i] = f_d[i] - ctrl.hyb_Kfp[i] * (f_meas[i] - f_d[i]) - ctrl.hyb_Kfi[i] * int_ef[i]
     for i in range(2):
         T[4 + i] = -ctrl.hyb_Kp[i] * ep[i] - ctrl.hyb_Kd[i] * ep_dot[i]
-    tau = _joint_torque(Jq, T)
+    tau = joint_torque(Jq, T)
     G = gravity_torque(q, qd, A, Ad, ctrl.beta_hat, lengths, geom)
     for i in range(6):
         tau[i] += G[i]

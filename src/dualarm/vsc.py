@@ -28,6 +28,8 @@ __all__ = [
     "disturbance_bound",
     "disturbance_bound_from_grasps",
     "uncertainty_bound",
+    "joint_torque",
+    "equivalent_motion_regressor",
     "control_torque",
 ]
 
@@ -237,6 +239,67 @@ def uncertainty_bound(
     return out
 
 
+@kernel
+def joint_torque(Jq: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """tau = J_q^T T (6,), the joint torque of the force T in the coordinates r (19), written
+    out entry by entry."""
+    tau = np.empty(6)
+    for i in range(6):
+        acc = 0.0
+        for j in range(6):
+            acc += Jq[j, i] * T[j]
+        tau[i] = acc
+    return tau
+
+
+@kernel
+def equivalent_motion_regressor(
+    q: np.ndarray,
+    qd: np.ndarray,
+    rp: np.ndarray,
+    rp_dot: np.ndarray,
+    f_meas: np.ndarray,
+    int_ef: np.ndarray,
+    rp_d: np.ndarray,
+    rp_d_dot: np.ndarray,
+    rp_d_ddot: np.ndarray,
+    f_d: np.ndarray,
+    lengths: np.ndarray,
+    geom: np.ndarray,
+    ctrl: ControllerData,
+    kin=None,
+):
+    """The part of the law (24) that every model-based law here shares: the switching function
+    s (22), the equivalent motion r_eq', r_eq'' (24) and the regressor Y(r, r', r_eq'', r_eq')
+    (20) along it, at one sampling instant.
+
+    Parameters are those of :func:`control_torque`.
+
+    Returns
+    -------
+    kin : tuple
+        (J_q, J_q^{-1}, Jdot_q, A, Adot), ``kin`` itself or computed at (q, q').
+    s : ndarray (6,)
+        The switching function (22).
+    Y_r : ndarray (6, 14)
+        The regressor (20) at the equivalent motion.
+    """
+    if kin is None:
+        kin = joint_kinematics(q, qd, lengths, geom)
+    _, Jq_inv, Jqd, A, Ad = kin
+    ef = f_meas - f_d
+    ep = rp - rp_d
+    ep_dot = rp_dot - rp_d_dot
+    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
+    rd_eq, rdd_eq = equivalent_velocities(
+        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, ctrl.Kf, ctrl.Kp
+    )
+    Y_r, _, _ = reduced_regressor_from_grasps(
+        Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
+    )
+    return kin, s, Y_r
+
+
 @kernel(inline=False)
 def control_torque(
     q: np.ndarray,
@@ -298,29 +361,14 @@ def control_torque(
     s : ndarray (6,)
         The switching function (22) at this instant.
     """
-    if kin is None:
-        kin = joint_kinematics(q, qd, lengths, geom)
-    Jq, Jq_inv, Jqd, A, Ad = kin
-    ef = f_meas - f_d
-    ep = rp - rp_d
-    ep_dot = rp_dot - rp_d_dot
-    s = switching_function(int_ef, ep, ep_dot, ctrl.Kf, ctrl.Kp)
-    rd_eq, rdd_eq = equivalent_velocities(
-        int_ef, ef, ep, ep_dot, rp_d_dot, rp_d_ddot, ctrl.Kf, ctrl.Kp
+    kin, s, Y_r = equivalent_motion_regressor(
+        q, qd, rp, rp_dot, f_meas, int_ef, rp_d, rp_d_dot, rp_d_ddot, f_d, lengths, geom, ctrl, kin
     )
-    Y_r, qdd_eq, qd_eq = reduced_regressor_from_grasps(
-        Jq_inv, Jqd, A, Ad, q, qd, rdd_eq, rd_eq, lengths, geom
-    )
+    Jq, Jq_inv, _, A, _ = kin
     dfbar = disturbance_bound_from_grasps(A, geom[3], ctrl.df_arm, ctrl.df_obj)
     dT = uncertainty_bound(Y_r, Jq_inv, ctrl.delta_beta, dfbar)
     sw = switching_term(s, ctrl.Delta, ctrl.mode)
     T = dot(Y_r, ctrl.beta_hat) - dot(ctrl.R, s) - dT * sw - ctrl.eps * sw
     for i in range(4):
         T[i] += f_meas[i]  # + B f, B = [I_4, 0]^T
-    tau = np.empty(6)  # J_q^T T
-    for i in range(6):
-        acc = 0.0
-        for j in range(6):
-            acc += Jq[j, i] * T[j]
-        tau[i] = acc
-    return tau, s
+    return joint_torque(Jq, T), s

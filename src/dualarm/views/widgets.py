@@ -84,6 +84,7 @@ __all__ = [
     "reaching_update",
     "reaching_explorer",
     "reaching_grid",
+    "pose_slider",
 ]
 
 
@@ -1258,3 +1259,39 @@ def reaching_grid(
     _check_grid_size("R_scale x eps", R_scale, eps)
     _check_factory(base_scenario, "base_scenario")
     return ReachingStaticGrid(R_scale, eps, base_scenario, Delta_scale)
+
+
+def pose_slider(system=None, x: float = -0.5) -> w.interactive:
+    """A slider that moves the object along the circle and redraws both arms.
+
+    The object sits at x with theta = theta_d(x) = -asin(x / d3) of (38), at rest; the pose of
+    the closed chain comes from :func:`dualarm.plant.manifold_state` and the picture from
+    :func:`dualarm.views.drawing.draw_scene`. The widget needs a kernel: it carries the class
+    ``dualarm-live-only``, so the static book greys it out.
+
+    Parameters
+    ----------
+    system : System, optional
+        The robots, object and circle (default: the paper's).
+    x : float
+        The start position, m, within the slider's range [-0.6, 0.6].
+    """
+    # pyplot and the drawing only for this widget: the module's explorers draw with Agg
+    from matplotlib import pyplot as plt
+
+    from dualarm.params import System
+    from dualarm.plant import manifold_state
+    from dualarm.views.drawing import draw_scene
+
+    system = System() if system is None else system
+    x = _validate.real(x, "x", lo=-0.6, hi=0.6)
+    d3 = system.geometry.d3
+
+    def show(x=x):
+        q, _ = manifold_state([x, -np.arcsin(x / d3)], [0.0, 0.0], system.lengths, system.geom)
+        draw_scene(q, system, title=f"x = {x:.2f} m")
+        plt.show()
+
+    ui = w.interactive(show, x=w.FloatSlider(value=x, min=-0.6, max=0.6, step=0.05))
+    ui.add_class("dualarm-live-only")  # greyed out and disabled in the static HTML book
+    return ui
