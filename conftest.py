@@ -13,6 +13,13 @@ Options::
     pytest --nb-cell-timeout 120            # seconds per cell (default 600)
     pytest -m "not notebook"                # skip the chapters
 
+When the session also builds the book (tests/conftest.py starts ``jupyter-book build`` for the
+tests that need the HTML), each chapter is executed once, by that build, not a second time
+here: the chapter's test then waits for the build and passes if the build executed the chapter
+without error (the build's kernel runs in the chapter's folder with the same per-cell timeout),
+and fails with the build's traceback (``_build/html/reports/``) otherwise. ``pytest book/...``
+alone, or with ``-m "not book"``, executes the chapters here.
+
 This file sits at the repository root so that its collection hook sees ``book/``.
 """
 
@@ -26,6 +33,7 @@ import os
 os.environ.setdefault("DUALARM_MC_QUICK", "1")
 
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -69,6 +77,10 @@ class ChapterCellError(Exception):
 
 
 class ChapterItem(pytest.Item):
+    #: Set by tests/conftest.py when the session's book build executes the chapters: a function
+    #: that waits for the build and returns its log and its HTML folder.
+    executed_by: Callable[[], tuple[str, Path]] | None = None
+
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self.add_marker(pytest.mark.notebook)
@@ -84,6 +96,9 @@ class ChapterItem(pytest.Item):
         return [i + 1 for i, line in enumerate(lines) if _CODE_CELL.match(line)]
 
     def runtest(self) -> None:
+        if self.executed_by is not None:
+            self._check_build_execution(*self.executed_by())
+            return
         import jupytext
         from nbclient import NotebookClient
         from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
@@ -126,6 +141,12 @@ class ChapterItem(pytest.Item):
                         f"--- source ---\n{cell.source}\n--- error ---\n{detail}"
                     ) from None
 
+    def _check_build_execution(self, log: str, html: Path) -> None:
+        seconds, failure = build_execution(log, html, self.path)
+        if failure is not None:
+            raise ChapterCellError(f"{self._relpath()}: {failure}")
+        self.user_properties.append(("executed_by_the_book_build_s", seconds))
+
     def _relpath(self) -> str:
         try:
             return str(self.path.relative_to(self.config.rootpath))
@@ -139,6 +160,27 @@ class ChapterItem(pytest.Item):
 
     def reportinfo(self):
         return self.path, 0, f"chapter {self._relpath()}"
+
+
+def build_execution(log: str, html: Path, chapter: Path) -> tuple[float | None, str | None]:
+    """What the book build did with ``chapter``: ``(seconds, None)`` when its log says it
+    executed the chapter, else ``(None, why)``: the build's traceback of the chapter (from
+    ``html/reports/``), or the end of the log when the build never executed it."""
+    log = _strip_ansi(log)
+    done = re.search(
+        rf"^\S*/{NB_DIR}/{re.escape(chapter.name)}: Executed notebook in ([0-9.]+) seconds",
+        log,
+        re.M,
+    )
+    if done:
+        return float(done.group(1)), None
+    report = html / "reports" / NB_DIR / f"{chapter.stem}.err.log"
+    if report.exists():
+        return None, (
+            f"the book build's execution failed\n"
+            f"--- traceback ({report}) ---\n{_strip_ansi(report.read_text())}"
+        )
+    return None, f"the book build did not execute it\n--- end of the build log ---\n{log[-3000:]}"
 
 
 def _nbclient_wakeup():

@@ -3,8 +3,9 @@ Chromium and its pages that may not leave 127.0.0.1, and JupyterLab started as t
 
 The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
 needs only one core, so when a selected test asks for ``book_build`` the build starts in a
-subprocess as soon as the session starts, and the unit tests and the chapter notebooks run
-meanwhile on the other core. Nothing is shared: the build executes every chapter itself.
+subprocess as soon as the session starts, and the unit tests run meanwhile on the other core.
+The build executes every chapter, once: the chapters' own tests then read the build's result
+(see :func:`pytest_collection_modifyitems`) rather than executing each chapter a second time.
 """
 
 from __future__ import annotations
@@ -77,8 +78,13 @@ class _Build:
                 build_command(output), cwd=ROOT, stdout=log, stderr=subprocess.STDOUT
             )
         self._result: BookBuild | None = None
+        self._lock = threading.Lock()  # the jobs after the build wait for it in their thread
 
     def result(self) -> BookBuild:
+        with self._lock:
+            return self._wait()
+
+    def _wait(self) -> BookBuild:
         if self._result is None:
             try:
                 rc = self.proc.wait(timeout=max(1.0, BUILD_TIMEOUT - self.elapsed()))
@@ -101,30 +107,166 @@ class _Build:
                 self.proc.kill()
 
 
+def visit_pages(html: Path) -> dict:
+    """:func:`book_visits.visit_every_page` of the book in ``html``, served on 127.0.0.1."""
+    from book_visits import visit_every_page
+
+    with serve(html) as url:
+        return visit_every_page(html, url)
+
+
+def build_unexecuted(out: Path, edition: str) -> Path:
+    """``jupyter-book build`` of this tree into ``out`` with execution off (through a copy of
+    ``_config.yml``) and ``DUALARM_EDITION=edition``; returns the HTML folder."""
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
+    cfg["execute"]["execute_notebooks"] = "off"
+    # local extensions are found relative to the configuration file: point them at the tree
+    local = cfg["sphinx"]["local_extensions"]
+    cfg["sphinx"]["local_extensions"] = {k: str(ROOT / v) for k, v in local.items()}
+    config = out / "_config.yml"
+    config.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    env = dict(os.environ, DUALARM_EDITION=edition)
+    cmd = [c for c in build_command(out) if c not in ("-W", "-n")] + ["--config", str(config)]
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1100)
+    html = out / "_build" / "html"
+    if proc.returncode != 0 or not (html / "index.html").exists():
+        pytest.fail(f"{edition} build failed ({proc.returncode}):\n{proc.stdout[-4000:]}")
+    return html
+
+
+def print_pdf_sample(html: Path, out: Path) -> tuple[Path, list]:
+    """tools/build_pdf.py's ``print_book`` of its ``SAMPLE`` pages into ``out``."""
+    build_pdf = load_build_pdf()
+    return out, build_pdf.print_book(html, out, build_pdf.SAMPLE)
+
+
+def load_build_pdf():
+    """tools/build_pdf.py as a module (tools/ is not a package)."""
+    import importlib.util
+
+    if "build_pdf" not in sys.modules:
+        spec = importlib.util.spec_from_file_location("build_pdf", ROOT / "tools" / "build_pdf.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules["build_pdf"] = module  # dataclasses look their module up there
+        spec.loader.exec_module(module)
+    return sys.modules["build_pdf"]
+
+
+#: Work on the built book, by the name of the session fixture that returns its result:
+#: ``job(html, tmp)``. When the session builds the book, the jobs its tests need run one after
+#: the other in a thread of their own as soon as the build is done, while the unit tests still
+#: run: the browser and the extra builds then use the core the build leaves free.
+AFTER_BUILD = {
+    "page_visits": lambda html, tmp: visit_pages(html),
+    "student_html": lambda html, tmp: build_unexecuted(tmp, "student"),
+    "pdf_sample": lambda html, tmp: print_pdf_sample(html, tmp / "sample.pdf"),
+}
+
+
+class _AfterBuild:
+    """The :data:`AFTER_BUILD` jobs ``names``, started in one background thread once ``build``
+    is done; :meth:`result` waits for one (and raises what it raised)."""
+
+    def __init__(self, build: _Build, names: list[str], tmp_path_factory) -> None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="after-build")
+        self._futures = {
+            name: self._pool.submit(self._run, build, name, tmp_path_factory.mktemp(name))
+            for name in names
+        }
+
+    @staticmethod
+    def _run(build: _Build, name: str, tmp: Path):
+        result = build.result()
+        if not (result.html / "index.html").exists():
+            raise RuntimeError(f"{name}: the book build left no index.html")
+        return AFTER_BUILD[name](result.html, tmp)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._futures
+
+    def result(self, name: str):
+        return self._futures[name].result()
+
+    def stop(self) -> None:
+        self._pool.shutdown(wait=False, cancel_futures=True)
+
+
 _BUILD_KEY = pytest.StashKey["_Build | None"]()
+_AFTER_KEY = pytest.StashKey["_AfterBuild | None"]()
 
 
 def _needs_build(item) -> bool:
     return "book_build" in getattr(item, "fixturenames", ())
 
 
+def _after_build(request, name: str, html: Path | None, tmp_path_factory):
+    """The result of :data:`AFTER_BUILD` job ``name`` on the built book ``html``: from the
+    background thread when the session started it, else computed here."""
+    jobs = request.config.stash.get(_AFTER_KEY, None)
+    if jobs is not None and name in jobs:
+        return jobs.result(name)
+    return AFTER_BUILD[name](html, tmp_path_factory.mktemp(name))
+
+
+def _is_chapter(item) -> bool:
+    """A book chapter's test (the root conftest.py's ChapterItem)."""
+    return hasattr(type(item), "executed_by")
+
+
 def pytest_collection_modifyitems(session, config, items):
-    """Run the tests that need the built book last, so that the rest runs during the build."""
-    late = [i for i in items if _needs_build(i)]
-    late.sort(key=lambda i: i.path.name != "test_book_build.py")  # the build's own test first
-    items[:] = [i for i in items if not _needs_build(i)] + late
+    """Run the tests that need the built book last, so that the rest runs during the build.
+
+    When the build runs, it executes every chapter: the chapters' tests then check the build's
+    execution instead of executing the chapters a second time (see the root conftest.py).
+    """
+    if any(_needs_build(i) for i in items):
+
+        def executed_by():
+            result = config.stash[_BUILD_KEY].result()
+            return result.log, result.html
+
+        for item in items:
+            if _is_chapter(item):
+                item.executed_by = executed_by
+    building = any(_needs_build(i) for i in items)
+    is_late = [
+        _needs_build(i)
+        or (_is_chapter(i) and i.executed_by is not None)
+        or (building and bool(AFTER_BUILD.keys() & set(getattr(i, "fixturenames", ()))))
+        for i in items
+    ]
+    late = [i for i, flag in zip(items, is_late, strict=True) if flag]
+    # the build's own test first, then the chapters, then the tests of the built pages, and
+    # last those that wait for the work done after the build in the background
+    late.sort(
+        key=lambda i: (
+            i.path.name != "test_book_build.py",
+            not _is_chapter(i),
+            bool(AFTER_BUILD.keys() & set(getattr(i, "fixturenames", ()))),
+        )
+    )
+    items[:] = [i for i, flag in zip(items, is_late, strict=True) if not flag] + late
 
 
 @pytest.fixture(scope="session", autouse=True)
 def _start_book_build_early(request, tmp_path_factory):
     """Start the build at once if any selected test needs it (see the module docstring)."""
-    build = None
-    if any(_needs_build(item) for item in request.session.items):
+    build = jobs = None
+    items = request.session.items
+    if any(_needs_build(item) for item in items):
         build = _Build(tmp_path_factory.mktemp("book"))
+        used = set().union(*(getattr(item, "fixturenames", ()) for item in items))
+        jobs = _AfterBuild(build, [n for n in AFTER_BUILD if n in used], tmp_path_factory)
     request.config.stash[_BUILD_KEY] = build
+    request.config.stash[_AFTER_KEY] = jobs
     yield
     if build is not None:
         build.stop()
+        jobs.stop()
 
 
 @pytest.fixture(scope="session")
@@ -169,6 +311,24 @@ def serve(directory: Path):
 def book_url(built_html):
     with serve(built_html) as url:
         yield url
+
+
+@pytest.fixture(scope="session")
+def page_visits(request, built_html, tmp_path_factory):
+    """One visit to every page of the built book: {page: PageVisit} (tests/book_visits.py)."""
+    return _after_build(request, "page_visits", built_html, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def student_html(request, tmp_path_factory) -> Path:
+    """The student edition (``DUALARM_EDITION=student``), built without execution."""
+    return _after_build(request, "student_html", None, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def pdf_sample(request, built_html, tmp_path_factory):
+    """(path, page reports) of tools/build_pdf.py's sample printed from the built book."""
+    return _after_build(request, "pdf_sample", built_html, tmp_path_factory)
 
 
 @pytest.fixture(scope="session")

@@ -4,15 +4,8 @@
   status line, the redraw time of a slider step, the page's weight, and that it works from
   ``file://``.
 * No dead control that looks alive: on every page of the built book, every *enabled* widget
-  or explorer control changes what the reader sees. In scope are the controls inside the
-  page's content that belong to a cell's output: range inputs, ipywidgets sliders (their
-  ``role="slider"`` handles), buttons, selects. Out of scope are the theme's own controls
-  (search, navigation, mode and fullscreen toggles, download, the copy buttons of code cells,
-  the toggle buttons of hidden cells and dropdowns: they show, hide or copy page text by
-  design) and the controls inside iframes (the 3D replay's player, tested in
-  test_browser_simulation.py). A control counts as enabled unless it is disabled, inside an
-  ``inert`` subtree, hidden, or ``aria-disabled``. "What the reader sees" is the text, images
-  and canvas pixels of the control's cell output, minus the control's own readout.
+  or explorer control changes what the reader sees (what is in scope, and what "sees" means:
+  tests/book_visits.py, which visits each page once for this test and test_book_browser.py).
 * The kernel-only widgets (class ``dualarm-live-only``) of chapters 1, 7 and 8 are greyed out
   and inert, with their note above them.
 * The precomputed K_f panels state different force numbers for different K_f.
@@ -23,7 +16,6 @@ The pages come from the session's book build (``built_html``, ``book_url`` in te
 from __future__ import annotations
 
 import statistics
-from pathlib import Path
 
 import pytest
 
@@ -147,98 +139,16 @@ def test_static_explorer_works_from_file_url(offline_page, built_html):
         assert page.outside == []
 
 
-# --- item: no dead control that looks alive -------------------------------------------------
-
-_CONTROLS = """
-() => {
-  const article = document.querySelector('article') || document.querySelector('main');
-  if (!article) return 0;
-  const all = article.querySelectorAll(
-    'input, button, select, textarea, [role="slider"], [role="button"]');
-  let n = 0;
-  for (const el of all) {
-    const themed = el.closest('.copybtn, .toggle-button, .headerlink, summary, .dropdown,'
-      + ' .toggle-hidden, .cell_input, .sd-dropdown, .admonition.toggle');
-    const inOutput = el.closest('.cell_output, .output');
-    const enabled = !el.disabled && !el.closest('[inert]') && el.offsetParent !== null
-      && el.getAttribute('aria-disabled') !== 'true';
-    if (themed || !inOutput || !enabled) continue;
-    el.dataset.dualarmProbe = String(n++);
-  }
-  return n;
-}
-"""
-
-_VIEW = """
-(probe) => {
-  const el = document.querySelector(`[data-dualarm-probe="${probe}"]`);
-  const box = el.closest('.cell_output') || el.closest('.output');
-  const own = el.closest('.widget-slider, .dse-slider, .widget-hslider, label');
-  const readout = own ? own.querySelector('.widget-readout, .dse-readout, output') : null;
-  if (readout) readout.style.visibility = 'hidden';
-  const text = box.innerText;
-  if (readout) readout.style.visibility = '';
-  const hash = (s) => {
-    let h = 0;
-    for (let i = 0; i < s.length; i++) h = (h * 31 + s.charCodeAt(i)) | 0;
-    return h;
-  };
-  const shown = (e) => e.offsetParent !== null && e.getBoundingClientRect().width > 0;
-  const imgs = [...box.querySelectorAll('img')].filter(shown).map(i => hash(i.src));
-  const canv = [...box.querySelectorAll('canvas')].filter(shown).map(c => hash(c.toDataURL()));
-  return JSON.stringify([hash(text), imgs, canv]);
-}
-"""
+# --- no dead control that looks alive -------------------------------------------------------
 
 
-def _book_pages(built_html: Path) -> list[str]:
-    skip = ("_static", "_sources", "reports", "genindex", "search", "_images")
-    pages = []
-    for f in sorted(built_html.rglob("*.html")):
-        rel = f.relative_to(built_html).as_posix()
-        if not any(part in rel for part in skip):
-            pages.append(rel)
-    return pages
-
-
-def _settle(page) -> None:
-    page.wait_for_timeout(250)
-    page.evaluate("() => new Promise(r => requestAnimationFrame(() => r()))")
-
-
-def test_every_enabled_control_changes_what_the_reader_sees(offline_page, built_html, book_url):
-    pages = _book_pages(built_html)
-    assert "book/08_simulation.html" in pages and len(pages) > 10
-    checked, dead = [], []
-    for rel in pages:
-        with offline_page(f"{book_url.rstrip('/')}/{rel}") as page:
-            page.wait_for_load_state("networkidle")
-            page.wait_for_timeout(1500)  # the widget manager renders after the load
-            n = page.evaluate(_CONTROLS)
-            for k in range(n):
-                el = page.locator(f'[data-dualarm-probe="{k}"]')
-                el.scroll_into_view_if_needed()
-                before = page.evaluate(_VIEW, str(k))
-                tag = el.evaluate("e => e.tagName + (e.type ? ':' + e.type : '')")
-                if tag.startswith("BUTTON") or tag == "INPUT:button":
-                    el.click()
-                    _settle(page)
-                    changed = page.evaluate(_VIEW, str(k)) != before
-                else:
-                    el.focus()
-                    page.keyboard.press("ArrowRight")
-                    _settle(page)
-                    changed = page.evaluate(_VIEW, str(k)) != before
-                    if not changed:  # at the end of its range: go the other way
-                        page.keyboard.press("ArrowLeft")
-                        page.keyboard.press("ArrowLeft")
-                        _settle(page)
-                        changed = page.evaluate(_VIEW, str(k)) != before
-                checked.append((rel, k, tag))
-                if not changed:
-                    dead.append((rel, k, tag))
-            assert page.outside == [], (rel, page.outside)
-    print(f"\n{len(checked)} enabled controls on {len(pages)} pages, {len(dead)} dead")
+def test_every_enabled_control_changes_what_the_reader_sees(page_visits):
+    assert "book/08_simulation.html" in page_visits and len(page_visits) > 10
+    checked = [(rel, c) for rel, v in page_visits.items() for c in v.controls]
+    dead = [(rel, c.index, c.tag) for rel, c in checked if not c.changed]
+    pages = len({rel for rel, _ in checked})
+    n = len(page_visits)
+    print(f"\n{len(checked)} enabled controls on {pages} of {n} pages, {len(dead)} dead")
     assert len(checked) >= 5  # the static grids and the static explorer
     assert dead == []
 

@@ -1,62 +1,36 @@
 """The PDF edition (tools/build_pdf.py), printed from the session's HTML build.
 
-The full edition prints every page of the book; here a sample of the pages that hold what can
-go wrong in print (widgets, the 3D replay, the equation map's math, an API page) is printed, to
-keep the suite short, and the table of contents is checked to list every built page.
+The full edition prints every page of the book; here the tool's ``SAMPLE``, the pages that hold
+what can go wrong in print (widgets, the 3D replay, the equation map's math, an API page), is
+printed (``pdf_sample`` in tests/conftest.py: in the background as soon as the book is built),
+to keep the suite short, and the table of contents is checked to list every built page.
 """
 
 from __future__ import annotations
 
-import importlib.util
 import re
-import sys
-from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import pytest
 
+from conftest import load_build_pdf
+
 pytestmark = [pytest.mark.book, pytest.mark.browser]
 
-ROOT = Path(__file__).resolve().parents[1]
-SAMPLE = [
-    "book/intro.html",
-    "book/07_reaching_time.html",
-    "book/08_simulation.html",
-    "book/14_equation_map.html",
-    "book/api/dualarm.scenario.html",
-]
+SAMPLE = load_build_pdf().SAMPLE
 # TeX that MathJax would have typeset: a backslash command, or a $ / $$ / \( delimiter.
 RAW_TEX = re.compile(r"\\(?:[A-Za-z]{2,}|\(|\[)|\$\$|\$[^$\s][^$]{0,80}\$")
 
 
-def _build_pdf():
-    spec = importlib.util.spec_from_file_location("build_pdf", ROOT / "tools" / "build_pdf.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault("build_pdf", module)  # dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_page_order_lists_every_built_page(built_html):
-    order = _build_pdf().page_order(built_html)
+    order = load_build_pdf().page_order(built_html)
     built = {p.relative_to(built_html).as_posix() for p in (built_html / "book").rglob("*.html")}
     assert order[0] == "book/intro.html" and set(order) == built
 
 
-@pytest.fixture(scope="module")
-def printed(built_html, tmp_path_factory):
-    out = tmp_path_factory.mktemp("pdf") / "sample.pdf"
-    # a thread of its own: playwright's sync API refuses to run where the browser fixtures of
-    # the other tests keep an asyncio loop running
-    with ThreadPoolExecutor(1) as pool:
-        reports = pool.submit(_build_pdf().print_book, built_html, out, SAMPLE).result()
-    return out, reports
-
-
-def test_pdf_has_every_sampled_page_with_math_and_figures(printed):
+def test_pdf_has_every_sampled_page_with_math_and_figures(pdf_sample):
     from pypdf import PdfReader
 
-    out, reports = printed
+    out, reports = pdf_sample
     reader = PdfReader(str(out))
     assert len(reader.pages) >= len(SAMPLE)  # each HTML page starts a new PDF page
     assert [item.title for item in reader.outline] == [r.title for r in reports]
@@ -66,17 +40,17 @@ def test_pdf_has_every_sampled_page_with_math_and_figures(printed):
     assert sum(len(p.images) for p in reader.pages) >= 5  # figures and widget stills
 
 
-def test_pdf_has_no_raw_latex(printed):
+def test_pdf_has_no_raw_latex(pdf_sample):
     from pypdf import PdfReader
 
-    out, _ = printed
+    out, _ = pdf_sample
     for i, page in enumerate(PdfReader(str(out)).pages):
         hits = RAW_TEX.findall(page.extract_text())
         assert not hits, f"page {i + 1}: {hits[:5]}"
 
 
-def test_widgets_and_replay_are_stills_not_empty_boxes(printed):
-    _, reports = printed
+def test_widgets_and_replay_are_stills_not_empty_boxes(pdf_sample):
+    _, reports = pdf_sample
     by_page = {r.path: r for r in reports}
     assert by_page["book/07_reaching_time.html"].stills >= 1
     assert by_page["book/08_simulation.html"].stills >= 2  # the 3D replay and the explorer

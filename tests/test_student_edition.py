@@ -1,23 +1,21 @@
 """The student edition (``DUALARM_EDITION=student``) has every exercise and no solution.
 
-Both editions are built here without executing the chapters (``execute_notebooks: off`` through a
-copy of ``_config.yml``): the solutions are Markdown, so the difference between the editions does
-not depend on execution, and the two builds take well under a minute each instead of the full
-build's minutes. The normal edition built the same way must have every solution, collapsed, so
-that the student check cannot pass on a build that lost its solutions for another reason.
+The student edition (``student_html`` in tests/conftest.py) is built without executing the
+chapters (``execute_notebooks: off`` through a copy of ``_config.yml``): the solutions are
+Markdown, so what the edition leaves out does not depend on execution, and the build takes well
+under a minute instead of the full build's minutes. The normal edition is the session's own book
+build (``built_html``): it must have every solution, collapsed, so that the student check cannot
+pass on a build that lost its solutions for another reason.
 """
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
 from pathlib import Path
 
 import pytest
-import yaml
 
-from conftest import ROOT, build_command, serve
+from conftest import ROOT, serve
 
 pytestmark = [pytest.mark.book, pytest.mark.timeout(1200)]
 
@@ -35,34 +33,6 @@ def _chapter_labels(pattern: re.Pattern) -> dict[str, list[str]]:
     return found
 
 
-def _build_unexecuted(out: Path, edition: str) -> Path:
-    """``jupyter-book build`` of this tree into ``out`` with execution off; returns the HTML."""
-    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
-    cfg["execute"]["execute_notebooks"] = "off"
-    # local extensions are found relative to the configuration file: point them at the tree
-    local = cfg["sphinx"]["local_extensions"]
-    cfg["sphinx"]["local_extensions"] = {k: str(ROOT / v) for k, v in local.items()}
-    config = out / "_config.yml"
-    config.write_text(yaml.safe_dump(cfg, sort_keys=False))
-    env = dict(os.environ, DUALARM_EDITION=edition)
-    cmd = [c for c in build_command(out) if c not in ("-W", "-n")] + ["--config", str(config)]
-    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1100)
-    html = out / "_build" / "html"
-    if proc.returncode != 0 or not (html / "index.html").exists():
-        pytest.fail(f"{edition} build failed ({proc.returncode}):\n{proc.stdout[-4000:]}")
-    return html
-
-
-@pytest.fixture(scope="module")
-def student_html(tmp_path_factory) -> Path:
-    return _build_unexecuted(tmp_path_factory.mktemp("student"), "student")
-
-
-@pytest.fixture(scope="module")
-def teacher_html(tmp_path_factory) -> Path:
-    return _build_unexecuted(tmp_path_factory.mktemp("teacher"), "normal")
-
-
 def _page(html: Path, stem: str) -> str:
     return (html / "book" / f"{stem}.html").read_text(errors="replace")
 
@@ -78,9 +48,9 @@ def test_every_exercise_has_a_solution():
             assert block == ":class: dropdown", f"{md.name}: a solution that is not collapsible"
 
 
-def test_normal_edition_has_the_solutions(teacher_html):
+def test_normal_edition_has_the_solutions(built_html):
     for stem, labels in _chapter_labels(_SOLUTION).items():
-        page = _page(teacher_html, stem)
+        page = _page(built_html, stem)
         assert page.count('class="solution') == len(labels), stem
         assert page.count("dropdown") >= len(labels), stem
         for label in labels:
@@ -102,9 +72,9 @@ def test_student_edition_has_no_solution(student_html):
 
 
 @pytest.mark.browser
-def test_solution_dropdown_opens_on_click(teacher_html, offline_page):
+def test_solution_dropdown_opens_on_click(built_html, book_url, offline_page):
     stem, labels = next(iter(_chapter_labels(_SOLUTION).items()))
-    with serve(teacher_html) as url, offline_page(f"{url}book/{stem}.html") as page:
+    with offline_page(f"{book_url}book/{stem}.html") as page:
         # sphinx-togglebutton turns the "dropdown" admonition into a collapsed toggle
         solution = page.locator("div.solution.dropdown").first
         body = solution.locator("section").first

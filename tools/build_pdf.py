@@ -48,6 +48,16 @@ figure, table { break-inside: avoid; }
 """
 
 
+#: A quick sample: the pages that hold what can go wrong in print (widgets, the 3D replay, the
+#: equation map's math, an API page); the test suite prints these.
+SAMPLE = [
+    "book/intro.html",
+    "book/07_reaching_time.html",
+    "book/08_simulation.html",
+    "book/14_equation_map.html",
+    "book/api/dualarm.scenario.html",
+]
+
 STILL_ALT = "Still picture of an interactive element (open the chapter in JupyterLab to use it)"
 
 

@@ -1,0 +1,316 @@
+"""One visit to every page of the built book, in headless Chromium, served from 127.0.0.1 only.
+
+Each visit gathers what two tests assert, so that no page is loaded twice:
+
+* the page works offline (:mod:`test_book_browser`): no request to another host, no console or
+  page error, no failed response, MathJax has typeset all math (no raw ``\\(`` left, no MathJax
+  error), every image loaded, the widgets rendered from their build-time state;
+* no dead control that looks alive (:mod:`test_browser_static`): every enabled control in a
+  cell's output changes what the reader sees. In scope are range inputs, ipywidgets sliders
+  (their ``role="slider"`` handles), buttons and selects inside a cell's output. Out of scope
+  are the theme's own controls (search, navigation, mode and fullscreen toggles, download, the
+  copy buttons of code cells, the toggle buttons of hidden cells and dropdowns: they show, hide
+  or copy page text by design) and the controls inside iframes (the 3D replay's player, tested
+  in test_browser_simulation.py). A control counts as enabled unless it is disabled, inside an
+  ``inert`` subtree, hidden, or ``aria-disabled``. "What the reader sees" is the text, images and
+  canvas pixels of the control's cell output, minus the control's own readout.
+
+The pages are shared out over two threads, each with a browser of its own (playwright's sync
+API is per thread), as this machine has two cores.
+"""
+
+from __future__ import annotations
+
+import queue
+import re
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import urlparse
+
+from conftest import CHROMIUM, CHROMIUM_ARGS
+
+LOCAL_HOSTS = {"127.0.0.1"}
+WORKERS = 2
+SOURCE_SAMPLE = 4  # highlighted source pages visited besides their index (see book_pages)
+
+# Run in the page after it has loaded: waits for MathJax and the widget manager, then reports.
+INSPECT = """
+async () => {
+  const out = {problems: []};
+  if (document.querySelector('.math')) {
+    if (!window.MathJax || !window.MathJax.startup) {
+      out.problems.push('the page has math but MathJax did not load');
+    } else {
+      await window.MathJax.startup.promise;
+    }
+  }
+  const views = document.querySelectorAll(
+      'script[type="application/vnd.jupyter.widget-view+json"]').length;
+  if (views) {
+    const t0 = Date.now();
+    while (document.querySelectorAll('.jupyter-widgets').length < views
+           && Date.now() - t0 < 20000) {
+      await new Promise(r => setTimeout(r, 100));
+    }
+    const shown = document.querySelectorAll('.jupyter-widgets').length;
+    if (shown < views) out.problems.push(`${shown} of ${views} widgets rendered`);
+    for (const e of document.querySelectorAll('.jupyter-widgets .widget-error, .widget-error'))
+      out.problems.push('widget error: ' + e.textContent.trim().slice(0, 200));
+  }
+  for (const e of document.querySelectorAll('.math')) {
+    if (!e.querySelector('mjx-container'))
+      out.problems.push('math not typeset: ' + e.textContent.trim().slice(0, 80));
+  }
+  for (const e of document.querySelectorAll('mjx-merror'))
+    out.problems.push('MathJax error: ' + (e.getAttribute('data-mjx-error') || e.textContent));
+  // Raw TeX left in the prose (code blocks may legitimately contain it).
+  const prose = document.body.cloneNode(true);
+  for (const e of prose.querySelectorAll('pre, code, script, style, mjx-container, textarea'))
+    e.remove();
+  for (const tex of ['\\\\(', '\\\\[', '\\\\begin{']) {
+    const i = prose.textContent.indexOf(tex);
+    if (i >= 0) out.problems.push('raw TeX in the page: ' + prose.textContent.slice(i, i + 60));
+  }
+  for (const img of document.images) {
+    img.loading = 'eager';
+    try { await img.decode(); } catch (err) {}
+    if (!img.complete || img.naturalWidth === 0)
+      out.problems.push('image not loaded: ' + img.src.slice(0, 120));
+  }
+  out.math = document.querySelectorAll('mjx-container').length;
+  out.images = document.images.length;
+  out.widgets = views;
+  return out;
+}
+"""
+
+# Marks every enabled control in a cell's output with data-dualarm-probe="k"; returns their count.
+CONTROLS = """
+() => {
+  const article = document.querySelector('article') || document.querySelector('main');
+  if (!article) return 0;
+  const all = article.querySelectorAll(
+    'input, button, select, textarea, [role="slider"], [role="button"]');
+  let n = 0;
+  for (const el of all) {
+    const themed = el.closest('.copybtn, .toggle-button, .headerlink, summary, .dropdown,'
+      + ' .toggle-hidden, .cell_input, .sd-dropdown, .admonition.toggle');
+    const inOutput = el.closest('.cell_output, .output');
+    const enabled = !el.disabled && !el.closest('[inert]') && el.offsetParent !== null
+      && el.getAttribute('aria-disabled') !== 'true';
+    if (themed || !inOutput || !enabled) continue;
+    el.dataset.dualarmProbe = String(n++);
+  }
+  return n;
+}
+"""
+
+# What the reader sees of control k's cell output: hashes of its text (without the control's
+# own readout), of its shown images and of its canvases' pixels.
+VIEW = """
+(probe) => {
+  const el = document.querySelector(`[data-dualarm-probe="${probe}"]`);
+  const box = el.closest('.cell_output') || el.closest('.output');
+  const own = el.closest('.widget-slider, .dse-slider, .widget-hslider, label');
+  const readout = own ? own.querySelector('.widget-readout, .dse-readout, output') : null;
+  if (readout) readout.style.visibility = 'hidden';
+  const text = box.innerText;
+  if (readout) readout.style.visibility = '';
+  const hash = (s) => {
+    let h = 0;
+    for (let i = 0; i < s.length; i++) h = (h * 31 + s.charCodeAt(i)) | 0;
+    return h;
+  };
+  const shown = (e) => e.offsetParent !== null && e.getBoundingClientRect().width > 0;
+  const imgs = [...box.querySelectorAll('img')].filter(shown).map(i => hash(i.src));
+  const canv = [...box.querySelectorAll('canvas')].filter(shown).map(c => hash(c.toDataURL()));
+  return JSON.stringify([hash(text), imgs, canv]);
+}
+"""
+
+_REDIRECT = re.compile(r'<meta http-equiv="Refresh" content="0; url=([^"]+)"', re.I)
+_SKIP = ("_static", "_sources", "_images", "reports")
+
+
+def book_pages(html: Path) -> list[str]:
+    """The pages to visit, relative to ``html``: every page of the book but a pure redirect
+    (index.html; its target must exist: AssertionError otherwise), and of the highlighted
+    source pages that viewcode writes from one template (``_modules/``: no math, widget,
+    image or control; the static checks of test_book_build.py read every one of them) the
+    index and :data:`SOURCE_SAMPLE` others spread over the list."""
+    out, sources = [], []
+    for page in sorted(html.rglob("*.html")):
+        rel = page.relative_to(html)
+        if rel.parts[0] in _SKIP:
+            continue
+        redirect = _REDIRECT.search(page.read_text(errors="replace")[:500])
+        if redirect:
+            target = (page.parent / redirect.group(1)).resolve()
+            assert target.is_file(), f"{rel} redirects to a missing page {redirect.group(1)}"
+            continue
+        if rel.parts[0] == "_modules" and rel.as_posix() != "_modules/index.html":
+            sources.append(rel.as_posix())
+        else:
+            out.append(rel.as_posix())
+    step = max(1, len(sources) // SOURCE_SAMPLE)
+    return sorted(out + sources[::step][:SOURCE_SAMPLE])
+
+
+@dataclass
+class Control:
+    """One enabled control of a page: its probe number, tag and whether it changed the view."""
+
+    index: int
+    tag: str
+    changed: bool
+
+
+@dataclass
+class PageVisit:
+    """What one visit to a page found."""
+
+    path: str
+    problems: list[str] = field(default_factory=list)
+    math: int = 0
+    images: int = 0
+    widgets: int = 0
+    controls: list[Control] = field(default_factory=list)
+    outside: list[str] = field(default_factory=list)  # requests to other hosts (aborted)
+    seconds: float = 0.0  # the visit's wall time
+
+
+def _settle(page) -> None:
+    page.wait_for_timeout(250)
+    page.evaluate("() => new Promise(r => requestAnimationFrame(() => r()))")
+
+
+def _try_controls(page) -> list[Control]:
+    controls = []
+    for k in range(page.evaluate(CONTROLS)):
+        el = page.locator(f'[data-dualarm-probe="{k}"]')
+        el.scroll_into_view_if_needed()
+        before = page.evaluate(VIEW, str(k))
+        tag = el.evaluate("e => e.tagName + (e.type ? ':' + e.type : '')")
+        if tag.startswith("BUTTON") or tag == "INPUT:button":
+            el.click()
+            _settle(page)
+            changed = page.evaluate(VIEW, str(k)) != before
+        else:
+            el.focus()
+            page.keyboard.press("ArrowRight")
+            _settle(page)
+            changed = page.evaluate(VIEW, str(k)) != before
+            if not changed:  # at the end of its range: go the other way
+                page.keyboard.press("ArrowLeft")
+                page.keyboard.press("ArrowLeft")
+                _settle(page)
+                changed = page.evaluate(VIEW, str(k)) != before
+        controls.append(Control(k, tag, changed))
+    return controls
+
+
+class _Tab:
+    """One browser page, reused for visit after visit, whose listeners report to the visit
+    under way (``problems``)."""
+
+    def __init__(self, context) -> None:
+        self.context = context
+        self.problems: list[str] = []
+        page = self.page = context.new_page()
+        page.on("console", lambda m: m.type == "error" and self._add(f"console error: {m.text}"))
+        page.on("pageerror", lambda e: self._add(f"page error: {e}"))
+        page.on("response", lambda r: r.status >= 400 and self._add(f"HTTP {r.status}: {r.url}"))
+        page.on(
+            "requestfailed",  # requests to other hosts are reported by the route guard instead
+            lambda r: (
+                urlparse(r.url).hostname in LOCAL_HOSTS
+                and self._add(f"request failed: {r.url} {r.failure}")
+            ),
+        )
+        page.on(
+            "websocket",
+            lambda ws: (
+                urlparse(ws.url).hostname not in LOCAL_HOSTS
+                and self._add(f"websocket to another host: {ws.url}")
+            ),
+        )
+
+    def _add(self, problem: str) -> None:
+        self.problems.append(problem)
+
+
+def visit(tab: _Tab, url: str, rel: str) -> PageVisit:
+    """Open ``url`` in ``tab`` (whose context's route guard collects ``outside``), inspect the
+    page, then try each of its enabled controls."""
+    result = PageVisit(rel)
+    t0 = time.monotonic()
+    tab.problems = result.problems
+    start = len(tab.context.outside)
+    page = tab.page
+    page.goto(url, wait_until="load", timeout=60_000)
+    report = page.evaluate(INSPECT)
+    result.problems.extend(report.pop("problems"))
+    result.math, result.images, result.widgets = report["math"], report["images"], report["widgets"]
+    result.controls = _try_controls(page)
+    page.wait_for_timeout(300)  # let late console messages arrive
+    page.goto("about:blank")  # what the page does on leaving is still this visit's
+    result.outside = tab.context.outside[start:]
+    result.seconds = time.monotonic() - t0
+    return result
+
+
+def _guarded_context(browser):
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    ctx.outside = []
+
+    def guard(route):
+        url = route.request.url
+        if urlparse(url).scheme in ("http", "https", "ws", "wss") and (
+            urlparse(url).hostname not in LOCAL_HOSTS
+        ):
+            ctx.outside.append(url)
+            route.abort()
+        else:
+            route.continue_()
+
+    ctx.route("**/*", guard)
+    return ctx
+
+
+def visit_every_page(html: Path, base_url: str, workers: int = WORKERS) -> dict[str, PageVisit]:
+    """:func:`visit` each of :func:`book_pages`, over ``workers`` threads; {page: visit}."""
+    from playwright.sync_api import sync_playwright
+
+    todo: queue.Queue[str] = queue.Queue()
+    for rel in book_pages(html):
+        todo.put(rel)
+    visits: dict[str, PageVisit] = {}
+    errors: list[BaseException] = []
+
+    def work() -> None:
+        try:
+            with sync_playwright() as p:
+                browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+                try:
+                    tab = _Tab(_guarded_context(browser))
+                    while True:
+                        try:
+                            rel = todo.get_nowait()
+                        except queue.Empty:
+                            return
+                        visits[rel] = visit(tab, base_url + rel, rel)
+                finally:
+                    browser.close()
+        except BaseException as exc:  # reported by the caller, with the page list unfinished
+            errors.append(exc)
+
+    threads = [threading.Thread(target=work) for _ in range(workers)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if errors:
+        raise errors[0]
+    return dict(sorted(visits.items()))
