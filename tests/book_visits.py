@@ -255,8 +255,10 @@ def visit(tab: _Tab, url: str, rel: str) -> PageVisit:
     result.math, result.images, result.widgets = report["math"], report["images"], report["widgets"]
     result.controls = _try_controls(page)
     page.wait_for_timeout(300)  # let late console messages arrive
-    page.goto("about:blank")  # what the page does on leaving is still this visit's
     result.outside = tab.context.outside[start:]
+    # Leaving the page aborts what it still loads (the favicon, say): not a problem of the page.
+    tab.problems = []
+    page.goto("about:blank")
     result.seconds = time.monotonic() - t0
     return result
 

@@ -79,6 +79,12 @@ def test_every_pin_carries_a_hash():
         assert "--hash=sha256:" in entry, entry.split("\n", 1)[0]
 
 
-@pytest.mark.parametrize("needle", ["pip install --require-hashes", "requirements.lock"])
+@pytest.mark.parametrize(
+    "needle",
+    [
+        "uv pip install -q --require-hashes -r requirements.lock",
+        "\n  pip install -q --require-hashes -r requirements.lock",  # the fallback
+    ],
+)
 def test_ci_installs_from_the_lock(needle):
     assert needle in (ROOT / ".ci" / "run").read_text(encoding="utf-8")
