@@ -154,15 +154,27 @@ def load_build_pdf():
     return sys.modules["build_pdf"]
 
 
-#: Work on the built book, by the name of the session fixture that returns its result:
-#: ``job(html, tmp)``. When the session builds the book, the jobs its tests need run one after
-#: the other in a thread of their own as soon as the build is done, while the unit tests still
-#: run: the browser and the extra builds then use the core the build leaves free.
+#: Slow work of the browser and book tests, by the name of the session fixture that returns
+#: its result: ``job(html, tmp)``, ``html`` the built book (None for the jobs that need none,
+#: :data:`NEEDS_NO_BUILD`). When the session builds the book, the jobs its tests need run one
+#: after the other in a thread of their own once the build is done, while the unit tests still
+#: run: they use the core that the build leaves free.
 AFTER_BUILD = {
     "page_visits": lambda html, tmp: visit_pages(html),
     "student_html": lambda html, tmp: build_unexecuted(tmp, "student"),
     "pdf_sample": lambda html, tmp: print_pdf_sample(html, tmp / "sample.pdf"),
+    "lab_release": lambda html, tmp: lab_release_slider(tmp),
 }
+
+
+def lab_release_slider(tmp: Path):
+    """tests/lab_explorer.py: one slider release of the gain explorer in JupyterLab."""
+    from lab_explorer import release_slider
+
+    return release_slider(tmp)
+
+
+NEEDS_NO_BUILD = {"student_html", "lab_release"}
 
 
 class _AfterBuild:
@@ -181,6 +193,8 @@ class _AfterBuild:
     @staticmethod
     def _run(build: _Build, name: str, tmp: Path):
         result = build.result()
+        if name in NEEDS_NO_BUILD:
+            return AFTER_BUILD[name](None, tmp)
         if not (result.html / "index.html").exists():
             raise RuntimeError(f"{name}: the book build left no index.html")
         return AFTER_BUILD[name](result.html, tmp)
@@ -323,6 +337,13 @@ def page_visits(request, built_html, tmp_path_factory):
 def student_html(request, tmp_path_factory) -> Path:
     """The student edition (``DUALARM_EDITION=student``), built without execution."""
     return _after_build(request, "student_html", None, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def lab_release(request, tmp_path_factory):
+    """What one release of the gain explorer's K_p slider did in JupyterLab
+    (tests/lab_explorer.py); needs no book build."""
+    return _after_build(request, "lab_release", None, tmp_path_factory)
 
 
 @pytest.fixture(scope="session")

@@ -123,7 +123,9 @@ def _freeze(page, report: PageReport) -> None:
             handle.evaluate("el => el.remove()")
             report.empty += 1
             continue
-        png = base64.b64encode(handle.screenshot(type="png", animations="disabled")).decode()
+        # a generous timeout: the screenshot waits for the page's fonts, slow on a busy machine
+        shot = handle.screenshot(type="png", animations="disabled", timeout=180_000)
+        png = base64.b64encode(shot).decode()
         handle.evaluate(
             """(el, [src, w, alt]) => {
                  const img = document.createElement('img');
@@ -147,6 +149,7 @@ def print_page(context, url: str, rel: str, out: Path) -> PageReport:
         report.math = page.evaluate(_TYPESET)
         if page.query_selector(WIDGETS):
             page.wait_for_timeout(3000)  # the widget manager and the replay draw asynchronously
+        page.evaluate("document.fonts.ready")
         _freeze(page, report)
         page.add_style_tag(content=PRINT_CSS)
         page.evaluate("document.fonts.ready")

@@ -1,0 +1,127 @@
+"""Drive the gain explorer of chapter 8 in JupyterLab and measure a slider release.
+
+A JupyterLab server is started as the README says (tests/conftest.py ``run_jupyterlab``), with
+a headless Chromium of its own, so that this can run in a thread of its own while the other
+tests go on (tests/conftest.py ``AFTER_BUILD``). Chromium opens JupyterLab in a workspace of its
+own, opens book/08_simulation.md as a notebook, runs it down to the explorer's cell, then moves
+the explorer's K_p slider with the keyboard (a release: the sliders have
+``continuous_update=False``) and waits until the status line and the dashboard image change.
+What it saw is returned for test_jupyterlab_explorer.py to assert.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import re
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from conftest import CHROMIUM, CHROMIUM_ARGS, open_offline_page, run_jupyterlab
+
+CHAPTER = "08_simulation.md"
+
+_STATE = """
+() => {
+  const ex = document.querySelector('.dualarm-explorer');
+  if (!ex) return null;
+  const img = ex.querySelector('img');
+  const st = ex.querySelector('.widget-html-content');
+  return {src: img ? img.getAttribute('src') : null, status: st ? st.innerText : ''};
+}
+"""
+
+
+@dataclass
+class Release:
+    """What one slider release did in JupyterLab."""
+
+    opened_s: float  # chapter opened and run down to the explorer
+    latency_s: float  # key press to the redrawn dashboard
+    kernel_s: str  # the kernel's own share (simulation and redraw), from the status line
+    before: dict  # {src, status} of the explorer before the release
+    after: dict
+    same_image: bool  # the same <img> element, redrawn in place
+    readout: str  # the K_p slider's readout afterwards
+    outside: list  # requests and websockets to other hosts
+
+
+def release_slider(tmp: Path) -> Release:
+    """Start JupyterLab, open the chapter, release the K_p slider once; the measurements."""
+    from playwright.sync_api import sync_playwright
+
+    t_start = time.monotonic()
+    with run_jupyterlab(tmp) as lab, sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            with open_offline_page(
+                browser,
+                lab.lab_url(workspace="explorer"),
+                viewport={"width": 1400, "height": 1000},
+                wait_until="domcontentloaded",
+                timeout=120_000,
+                local_websockets=True,
+            ) as page:
+                return _release(page, t_start)
+        finally:
+            browser.close()
+            with contextlib.suppress(OSError):
+                lab.stop_kernels()
+
+
+def _release(page, t_start: float) -> Release:
+    listing = page.locator(".jp-DirListing-content")
+    listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
+    listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
+    panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
+    panel.first.wait_for(state="visible", timeout=120_000)
+    # Wait for the kernel; select the explorer's cell; Run > Run All Above Selected Cell,
+    # then run the cell itself (the precomputed grids below it are not needed here).
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000)
+    cell = page.locator(".jp-CodeCell").filter(has_text="explorer = gain_explorer").first
+    cell.scroll_into_view_if_needed(timeout=60_000)
+    cell.locator(".jp-InputPrompt").first.click()
+    page.get_by_text("Run", exact=True).first.click()
+    page.get_by_text("Run All Above Selected Cell", exact=True).first.click()
+    cell.locator(".jp-InputPrompt").first.click()
+    page.keyboard.press("Control+Enter")  # run the selected cell
+    page.wait_for_function(
+        f"() => {{ const s = ({_STATE})(); return s && s.src && s.status.includes('t_max'); }}",
+        timeout=300_000,
+    )
+    # Every cell done (no "[*]" prompt left, the kernel idle): a release is then served at once.
+    page.wait_for_function(
+        "() => document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='idle']\")"
+        " && ![...document.querySelectorAll('.jp-InputPrompt')]"
+        ".some(p => p.innerText.includes('*'))",
+        timeout=300_000,
+    )
+    opened = time.monotonic() - t_start
+    before = page.evaluate(_STATE)
+    page.evaluate("() => { document.querySelector('.dualarm-explorer img').dataset.mark = '1'; }")
+    slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
+    handle = slider.first.locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    handle.focus()
+    t0 = time.monotonic()
+    page.keyboard.press("ArrowRight")  # K_p: 15 -> 15.5, sent on release
+    page.wait_for_function(
+        "(old) => { const s = (" + _STATE + ")(); "
+        "return s && s.src !== old.src && !s.status.includes('simulating'); }",
+        arg=before,
+        timeout=120_000,
+    )
+    latency = time.monotonic() - t0
+    after = page.evaluate(_STATE)
+    kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
+    same = page.evaluate("() => document.querySelector('.dualarm-explorer img').dataset.mark")
+    return Release(
+        opened_s=opened,
+        latency_s=latency,
+        kernel_s=kernel.group(1) if kernel else "?",
+        before=before,
+        after=after,
+        same_image=same == "1",
+        readout=slider.first.locator(".widget-readout").inner_text().strip(),
+        outside=list(page.outside),
+    )
