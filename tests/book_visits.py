@@ -263,7 +263,9 @@ def visit(tab: _Tab, url: str, rel: str) -> PageVisit:
     return result
 
 
-def _guarded_context(browser):
+def guarded_context(browser):
+    """A new context (1200 x 900) whose requests to other hosts are aborted and listed in
+    ``outside``."""
     ctx = browser.new_context(viewport={"width": 1200, "height": 900})
     ctx.outside = []
 
@@ -296,7 +298,7 @@ def visit_every_page(html: Path, base_url: str, workers: int = WORKERS) -> dict[
             with sync_playwright() as p:
                 browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
                 try:
-                    tab = _Tab(_guarded_context(browser))
+                    tab = _Tab(guarded_context(browser))
                     while True:
                         try:
                             rel = todo.get_nowait()

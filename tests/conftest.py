@@ -226,6 +226,11 @@ def _after_build(request, name: str, html: Path | None, tmp_path_factory):
     return AFTER_BUILD[name](html, tmp_path_factory.mktemp(name))
 
 
+def _uses_after_build(item) -> bool:
+    """The test waits for an :data:`AFTER_BUILD` job."""
+    return bool(AFTER_BUILD.keys() & set(getattr(item, "fixturenames", ())))
+
+
 def _is_chapter(item) -> bool:
     """A book chapter's test (the root conftest.py's ChapterItem)."""
     return hasattr(type(item), "executed_by")
@@ -250,7 +255,7 @@ def pytest_collection_modifyitems(session, config, items):
     is_late = [
         _needs_build(i)
         or (_is_chapter(i) and i.executed_by is not None)
-        or (building and bool(AFTER_BUILD.keys() & set(getattr(i, "fixturenames", ()))))
+        or (building and _uses_after_build(i))
         for i in items
     ]
     late = [i for i, flag in zip(items, is_late, strict=True) if flag]
@@ -260,7 +265,7 @@ def pytest_collection_modifyitems(session, config, items):
         key=lambda i: (
             i.path.name != "test_book_build.py",
             not _is_chapter(i),
-            bool(AFTER_BUILD.keys() & set(getattr(i, "fixturenames", ()))),
+            _uses_after_build(i),
         )
     )
     items[:] = [i for i, flag in zip(items, is_late, strict=True) if not flag] + late

@@ -8,13 +8,11 @@ test and test_browser_static.py's control check (``page_visits``, tests/book_vis
 
 from __future__ import annotations
 
-from urllib.parse import urlparse
-
 import pytest
 
-pytestmark = [pytest.mark.book, pytest.mark.browser, pytest.mark.timeout(3600)]
+from book_visits import guarded_context
 
-LOCAL_HOSTS = {"127.0.0.1"}
+pytestmark = [pytest.mark.book, pytest.mark.browser, pytest.mark.timeout(3600)]
 
 
 def test_every_page_works_offline(page_visits):
@@ -38,28 +36,15 @@ def test_every_page_works_offline(page_visits):
 
 @pytest.fixture(scope="module")
 def context(browser):
-    ctx = browser.new_context()
-    blocked: list[str] = []
-
-    def guard(route):
-        url = route.request.url
-        if urlparse(url).scheme in ("http", "https", "ws", "wss") and (
-            urlparse(url).hostname not in LOCAL_HOSTS
-        ):
-            blocked.append(url)
-            route.abort()
-        else:
-            route.continue_()
-
-    ctx.route("**/*", guard)
-    ctx.blocked = blocked
+    """A context whose requests to other hosts are aborted and listed in ``outside``."""
+    ctx = guarded_context(browser)
     yield ctx
     ctx.close()
 
 
 def test_vendored_viser_client_loads_offline(context, book_url):
     """The single-file viser client (for recordings) loads with no request to another host."""
-    start = len(context.blocked)
+    start = len(context.outside)
     page = context.new_page()
     try:
         page.goto(book_url + "_static/viser-client/index.html", wait_until="load", timeout=60_000)
@@ -67,5 +52,5 @@ def test_vendored_viser_client_loads_offline(context, book_url):
         title = page.title()
     finally:
         page.close()
-    assert not context.blocked[start:], context.blocked[start:]
+    assert not context.outside[start:], context.outside[start:]
     assert title is not None
