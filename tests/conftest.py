@@ -472,6 +472,11 @@ def run_jupyterlab(tmp: Path):
     README, on 127.0.0.1 with a random token; the user's own configuration, settings, workspaces
     and runtime files are kept out of the way in ``tmp``. Yields a :class:`LabServer`."""
     port, token = _free_port(), secrets.token_hex(16)
+    # No autosave: an open chapter would otherwise be saved back through jupytext, which
+    # rewrites its header (jupytext_version, line wrapping) in the repository's book/.
+    docmanager = tmp / "settings" / "@jupyterlab" / "docmanager-extension"
+    docmanager.mkdir(parents=True, exist_ok=True)
+    (docmanager / "plugin.jupyterlab-settings").write_text('{"autosave": false}\n')
     env = dict(os.environ)
     env.update(
         JUPYTER_CONFIG_PATH=".jupyter",  # as in the README, relative to the repository root

@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from conftest import CHROMIUM, CHROMIUM_ARGS, open_offline_page, run_jupyterlab
+from conftest import CHROMIUM, CHROMIUM_ARGS, ROOT, open_offline_page, run_jupyterlab
 
 CHAPTER = "08_simulation.md"
 
@@ -44,6 +44,7 @@ class Release:
     same_image: bool  # the same <img> element, redrawn in place
     readout: str  # the K_p slider's readout afterwards
     outside: list  # requests and websockets to other hosts
+    chapter_unchanged: bool  # book/08_simulation.md has the same bytes afterwards
 
 
 def release_slider(tmp: Path) -> Release:
@@ -51,6 +52,8 @@ def release_slider(tmp: Path) -> Release:
     from playwright.sync_api import sync_playwright
 
     t_start = time.monotonic()
+    chapter = ROOT / "book" / CHAPTER
+    text = chapter.read_bytes()
     with run_jupyterlab(tmp) as lab, sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         try:
@@ -62,11 +65,13 @@ def release_slider(tmp: Path) -> Release:
                 timeout=120_000,
                 local_websockets=True,
             ) as page:
-                return _release(page, t_start)
+                release = _release(page, t_start)
         finally:
             browser.close()
             with contextlib.suppress(OSError):
                 lab.stop_kernels()
+    release.chapter_unchanged = chapter.read_bytes() == text
+    return release
 
 
 def _release(page, t_start: float) -> Release:
@@ -124,4 +129,5 @@ def _release(page, t_start: float) -> Release:
         same_image=same == "1",
         readout=slider.first.locator(".widget-readout").inner_text().strip(),
         outside=list(page.outside),
+        chapter_unchanged=False,  # set by release_slider once the server has stopped
     )

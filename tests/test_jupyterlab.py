@@ -26,6 +26,12 @@ def test_override_makes_markdown_open_as_notebook(jupyterlab):
     assert default.get("markdown") == "Jupytext Notebook", default
 
 
+def test_tests_turn_autosave_off(jupyterlab):
+    """A test that opens a chapter must not save it back into the repository's book/."""
+    plugin = jupyterlab.get("lab/api/settings/@jupyterlab/docmanager-extension:plugin")
+    assert plugin["settings"].get("autosave") is False, plugin["settings"]
+
+
 def test_chapter_is_served_as_a_notebook(jupyterlab):
     model = jupyterlab.get(f"api/contents/book/{CHAPTER}?type=notebook&content=1")
     assert model["type"] == "notebook"

@@ -8,7 +8,8 @@ explorer; the K_p slider released once. The dashboard is redrawn in place: the s
 element gets the new picture. The time from the key press to the new image, and the kernel's
 own share of it (the status line's seconds: simulation and redraw), are printed (``-s`` shows
 them); the ceiling asserted is generous, since the machine is shared. No request and no
-websocket leaves 127.0.0.1; the kernels are shut down afterwards.
+websocket leaves 127.0.0.1; the kernels are shut down afterwards; the chapter's file is
+not written (autosave is off in the test's settings).
 """
 
 from __future__ import annotations
@@ -32,3 +33,4 @@ def test_slider_release_resimulates(lab_release):
     assert r.readout == "15.5"
     assert r.latency_s < 60.0
     assert r.outside == []
+    assert r.chapter_unchanged  # no save wrote to the repository's book/
