@@ -142,16 +142,21 @@ def print_pdf_sample(html: Path, out: Path) -> tuple[Path, list]:
     return out, build_pdf.print_book(html, out, build_pdf.SAMPLE)
 
 
-def load_build_pdf():
-    """tools/build_pdf.py as a module (tools/ is not a package)."""
+def load_tool(name: str):
+    """``tools/<name>.py`` as a module (tools/ is not a package), loaded once."""
     import importlib.util
 
-    if "build_pdf" not in sys.modules:
-        spec = importlib.util.spec_from_file_location("build_pdf", ROOT / "tools" / "build_pdf.py")
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
         module = importlib.util.module_from_spec(spec)
-        sys.modules["build_pdf"] = module  # dataclasses look their module up there
+        sys.modules[name] = module  # dataclasses look their module up there
         spec.loader.exec_module(module)
-    return sys.modules["build_pdf"]
+    return sys.modules[name]
+
+
+def load_build_pdf():
+    """tools/build_pdf.py as a module."""
+    return load_tool("build_pdf")
 
 
 #: Slow work of the browser and book tests, by the name of the session fixture that returns
@@ -168,9 +173,11 @@ AFTER_BUILD = {
 
 
 def lab_release_slider(tmp: Path):
-    """tests/lab_explorer.py: one slider release of the gain explorer in JupyterLab."""
+    """tests/lab_explorer.py: one slider release of the gain explorer in JupyterLab (with uPlot
+    vendored first, as every book build does, so that the dashboard is drawn in the browser)."""
     from lab_explorer import release_slider
 
+    load_tool("vendor_assets").ensure_vendored(log=lambda *_: None)
     return release_slider(tmp)
 
 

@@ -21,13 +21,21 @@ from conftest import CHROMIUM, CHROMIUM_ARGS, ROOT, open_offline_page, run_jupyt
 
 CHAPTER = "08_simulation.md"
 
+# The dashboard: drawn by uPlot in the browser (its revision counts the runs shown), or a PNG.
+_VIEW = (
+    "(document.querySelector('.dualarm-explorer .dualarm-live-dashboard') || "
+    "document.querySelector('.dualarm-explorer img'))"
+)
 _STATE = """
 () => {
   const ex = document.querySelector('.dualarm-explorer');
   if (!ex) return null;
+  const live = ex.querySelector('.dualarm-live-dashboard');
   const img = ex.querySelector('img');
   const st = ex.querySelector('.widget-html-content');
-  return {src: img ? img.getAttribute('src') : null, status: st ? st.innerText : ''};
+  const src = live ? (live.dataset.revision ? 'revision ' + live.dataset.revision : null)
+    : img ? img.getAttribute('src') : null;
+  return {src, status: st ? st.innerText : '', canvases: ex.querySelectorAll('canvas').length};
 }
 """
 
@@ -41,7 +49,7 @@ class Release:
     kernel_s: str  # the kernel's own share (simulation and redraw), from the status line
     before: dict  # {src, status} of the explorer before the release
     after: dict
-    same_image: bool  # the same <img> element, redrawn in place
+    same_image: bool  # the same dashboard element (uPlot charts or <img>), redrawn in place
     readout: str  # the K_p slider's readout afterwards
     outside: list  # requests and websockets to other hosts
     chapter_unchanged: bool  # book/08_simulation.md has the same bytes afterwards
@@ -103,7 +111,7 @@ def _release(page, t_start: float) -> Release:
     )
     opened = time.monotonic() - t_start
     before = page.evaluate(_STATE)
-    page.evaluate("() => { document.querySelector('.dualarm-explorer img').dataset.mark = '1'; }")
+    page.evaluate(f"() => {{ {_VIEW}.dataset.mark = '1'; }}")
     slider = page.locator(".dualarm-explorer .widget-slider").filter(has_text="K_p")
     handle = slider.first.locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
@@ -119,7 +127,7 @@ def _release(page, t_start: float) -> Release:
     latency = time.monotonic() - t0
     after = page.evaluate(_STATE)
     kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
-    same = page.evaluate("() => document.querySelector('.dualarm-explorer img').dataset.mark")
+    same = page.evaluate(f"() => {_VIEW}.dataset.mark")
     return Release(
         opened_s=opened,
         latency_s=latency,

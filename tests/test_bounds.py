@@ -185,3 +185,22 @@ def test_scaled_bound_is_unit_dependent_but_invariant_under_uniform_scaling():
     assert cm.t_max > 10 * rb.t_max
     with pytest.raises(ValueError, match="w must be"):
         scaled_reaching_time_bound(SC, np.zeros(6))
+
+
+def test_inertia_bounds_cache_returns_what_a_fresh_computation_gives():
+    """The kept results (keyed by the plant and the configurations) equal a computation from
+    scratch, a changed plant is computed anew, and a caller's edit does not reach the cache."""
+    from dualarm import bounds
+
+    qs = bounds.path_configurations(SC)[::7]
+    first = inertia_bounds(SC, qs)
+    first.k_arm_lo[:] = -1.0  # a caller's edit
+    again = inertia_bounds(SC, qs)
+    fresh = bounds._inertia_bounds(SC.system, qs)
+    assert again == replace(fresh, k_arm_lo=again.k_arm_lo, k_arm_hi=again.k_arm_hi)
+    np.testing.assert_array_equal(again.k_arm_lo, fresh.k_arm_lo)
+    np.testing.assert_array_equal(again.k_arm_hi, fresh.k_arm_hi)
+    system = SC.system
+    heavier = replace(SC, system=replace(system, obj=replace(system.obj, m0=2.0 * system.obj.m0)))
+    assert inertia_bounds(heavier, qs).kq_hi != again.kq_hi
+    assert len(bounds._inertia_cache) <= bounds.INERTIA_CACHE_SIZE

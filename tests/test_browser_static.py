@@ -180,6 +180,23 @@ def test_kernel_only_widgets_are_greyed_out_and_inert(offline_page, built_html, 
             assert page.outside == []
 
 
+def test_gain_explorer_shows_its_build_time_dashboard(offline_page, built_html, book_url):
+    """The live explorer's dashboard (an anywidget drawn by uPlot) renders in the static book
+    from the vendored anywidget front end: eight charts of the build-time run, no request out."""
+    with offline_page(f"{book_url.rstrip('/')}/book/08_simulation.html") as page:
+        board = page.locator(".dualarm-explorer .dualarm-live-dashboard").first
+        board.wait_for(state="attached", timeout=60_000)
+        page.wait_for_function(
+            "() => { const b = document.querySelector('.dualarm-explorer .dualarm-live-dashboard');"
+            " return b && b.dataset.revision && b.querySelectorAll('canvas').length === 8; }",
+            timeout=60_000,
+        )
+        title = board.locator(".dld-title").inner_text()
+        assert title.startswith("Gain explorer (the paper's gains): completed"), title
+        assert "Dashboard of one closed-loop run" in board.get_attribute("aria-label")
+        assert page.outside == []
+
+
 def test_kf_panels_state_their_own_force_numbers(offline_page, built_html, book_url):
     with offline_page(f"{book_url.rstrip('/')}/book/08_simulation.html") as page:
         grid = page.locator(".dualarm-static-grid").first

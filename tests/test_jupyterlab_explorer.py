@@ -4,11 +4,12 @@ tests/lab_explorer.py drives it (``lab_release`` in tests/conftest.py: in the ba
 the book is built, when the session builds it): JupyterLab started as the README says
 (``JUPYTER_CONFIG_PATH=.jupyter jupyter lab``) on 127.0.0.1 with a token, the user's own
 settings kept out of the way; book/08_simulation.md opened as a notebook and run down to the
-explorer; the K_p slider released once. The dashboard is redrawn in place: the same ``<img>``
-element gets the new picture. The time from the key press to the new image, and the kernel's
-own share of it (the status line's seconds: simulation and redraw), are printed (``-s`` shows
-them); the ceiling asserted is generous, since the machine is shared. No request and no
-websocket leaves 127.0.0.1; the kernels are shut down afterwards; the chapter's file is
+explorer; the K_p slider released once. The dashboard is drawn in the browser by uPlot
+(dualarm.views.live_dashboard) and redrawn in place: the same eight charts get the new run.
+The time from the key press to the new run on the page, and the kernel's own share of it (the
+status line's seconds: simulation and sending the curves), are printed (``-s`` shows them); the
+ceiling asserted is generous, since the machine is shared. No request and no websocket leaves
+127.0.0.1; the kernels are shut down afterwards; the chapter's file is
 not written (autosave is off in the test's settings).
 """
 
@@ -27,6 +28,7 @@ def test_slider_release_resimulates(lab_release):
         f"(in the kernel: {r.kernel_s} s)"
     )
     assert r.before["status"].startswith("✓ ok: completed"), r.before
+    assert r.after["canvases"] == 8 and r.after["src"].startswith("revision")  # uPlot
     assert r.same_image  # the same element, redrawn in place
     assert r.after["status"] != r.before["status"] or r.after["src"] != r.before["src"]
     assert r.after["status"].startswith("✓ ok: completed")

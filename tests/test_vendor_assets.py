@@ -64,3 +64,24 @@ def test_tarball_with_wrong_checksum_is_refused(va, tmp_path):
     bogus.write_bytes(b"not the package")
     with pytest.raises(va.VendorError, match="checksum"):
         va._extract(va.NPM_PINS[0], bogus, tmp_path / "out")
+
+
+def test_wheel_files_are_copied_with_their_record_checksums(va, tmp_path):
+    """anywidget's front end for the static book comes from the installed wheel, each file
+    checked against the sha256 of the wheel's RECORD (recomputed here)."""
+    import csv
+    from importlib import metadata
+
+    assert ("anywidget", "anywidget/nbextension/", "anywidget") in va.WHEEL_ASSETS
+    got = va._copy_from_wheel("anywidget", "anywidget/nbextension/", tmp_path)
+    assert got["version"] == metadata.version("anywidget") and got["files"] >= 1
+    record = metadata.distribution("anywidget").read_text("RECORD")
+    rows = [r for r in csv.reader(record.splitlines()) if r[0] == "anywidget/nbextension/index.js"]
+    algo, _, want = rows[0][1].partition("=")
+    data = (tmp_path / "index.js").read_bytes()
+    assert base64.urlsafe_b64encode(hashlib.new(algo, data).digest()).rstrip(b"=").decode() == want
+    assert b"AnyModel" in data and (tmp_path / "LICENSE").exists()
+    # The static book's widget manager finds it there, not on a CDN.
+    assert 'anywidget: new URL("anywidget/index", me.src).href' in va.WIDGETS_SETUP_JS
+    with pytest.raises(va.VendorError, match="no nothing/ files"):
+        va._copy_from_wheel("anywidget", "nothing/", tmp_path)

@@ -7,6 +7,8 @@
 * the UI: every slider is released-only (``continuous_update=False``), R is on a log scale, a
   slider change re-simulates and replaces the one image in place, and the reset button returns
   to the paper's values with a single re-run;
+* the live dashboard drawn in the browser: each release sends the new run's curves, whose
+  extremes are the run's own (min-max decimation), with the title naming the changed gain;
 * the static grid: precomputed panels switched by a slider through a front-end link (so it
   works in the static HTML book without a kernel);
 * the reaching explorer of chapter 7: t_max (26) and the measured reaching time move the right
@@ -25,6 +27,7 @@ import pytest
 from ipywidgets.widgets.widget_link import Link
 
 from dualarm import paper_scenario, reaching_time_bound
+from dualarm.views import live_dashboard, static_explorer
 from dualarm.views.widgets import (
     REACHING_SLIDERS,
     SLIDERS,
@@ -110,7 +113,7 @@ def test_invalid_setting_shows_the_message(values, word):
 
 
 def test_ui_release_reruns_in_place_and_reset():
-    ui = gain_explorer(t_final=T_SHORT)
+    ui = gain_explorer(t_final=T_SHORT, browser_drawing=False)
     assert isinstance(ui, w.VBox)
     assert all(not s.continuous_update for s in ui.sliders.values())
     assert isinstance(ui.sliders["R_f"], w.FloatLogSlider)
@@ -141,6 +144,49 @@ def test_ui_release_reruns_in_place_and_reset():
     assert ui.values() == base_values(t_final=T_SHORT)
     assert ui.last.result.scenario == paper_scenario()
     assert ui.last.ok
+
+
+def test_live_dashboard_sends_each_run_to_the_browser(tmp_path, monkeypatch):
+    # A stand-in for the vendored uPlot (the browser side runs in test_jupyterlab_explorer.py).
+    dist = tmp_path / "uplot" / "dist"
+    dist.mkdir(parents=True)
+    (dist / "uPlot.iife.min.js").write_text("var uPlot = function () {}; // stand-in")
+    (dist / "uPlot.min.css").write_text(".uplot{}")
+    monkeypatch.setattr(static_explorer, "_REPO_VENDOR", tmp_path)
+    assert live_dashboard.available()
+    ui = gain_explorer(t_final=T_SHORT)  # in the browser: uPlot is there
+    board = ui.image
+    assert isinstance(board, live_dashboard.LiveDashboard) and "stand-in" in board._esm
+    assert "dualarmDashboard" in board._esm and "export default" in board._esm
+    first = dict(board.meta)
+    ui.sliders["Kp"].value = 12.0  # what a release sends
+    assert ui.image is board and board.meta["revision"] == first["revision"] + 1
+    assert "K_p = 12 (paper 15)" in board.meta["title"] and board.meta["title"] in board.meta["alt"]
+    result = ui.last.result
+    names = [k for k, _ in live_dashboard.CURVES]
+    curves = np.frombuffer(board.curves, dtype=np.float32).reshape(len(names), -1)
+    assert board.meta["series"] == names and board.meta["n"] == curves.shape[1]
+    # Min-max decimation keeps each curve's extremes: compare with the run itself.
+    e_x = result.e_p[:, 0] * 1e3
+    row = curves[names.index("e_x")]
+    assert np.nanmax(row) == pytest.approx(e_x.max(), rel=1e-6)
+    assert np.nanmin(row) == pytest.approx(e_x.min(), rel=1e-6)
+    s4 = result.s[:, 3] / result.scenario.gains.Delta_vector[3]
+    assert np.nanmax(np.abs(curves[names.index("s4")])) == pytest.approx(np.abs(s4).max(), rel=1e-6)
+    t = curves[0]
+    assert t[0] == 0.0 and np.all(np.diff(t) > 0) and t[-1] <= result.t[-1]
+    band = result.scenario.gains.Delta_vector[4] / result.scenario.gains.Kp_vector[0] * 1e3
+    assert board.meta["band"] == pytest.approx(band)
+    assert ui.last.png == b"" and ui.last.figure is None  # nothing drawn in the kernel
+
+
+def test_without_uplot_the_explorer_draws_a_png(tmp_path, monkeypatch):
+    monkeypatch.setattr(static_explorer, "_REPO_VENDOR", tmp_path)  # nothing vendored there
+    assert not live_dashboard.available()
+    ui = gain_explorer(t_final=T_SHORT)
+    assert isinstance(ui.image, w.Image) and ui.image.value == ui.last.png != b""
+    with pytest.raises(TypeError, match="browser_drawing"):
+        gain_explorer(run=False, browser_drawing="yes")
 
 
 def test_slider_values_round_trip_exactly():

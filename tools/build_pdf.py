@@ -149,6 +149,12 @@ def print_page(context, url: str, rel: str, out: Path) -> PageReport:
         report.math = page.evaluate(_TYPESET)
         if page.query_selector(WIDGETS):
             page.wait_for_timeout(3000)  # the widget manager and the replay draw asynchronously
+            # A dashboard drawn in the browser (dualarm.views.live_dashboard) marks its first run.
+            page.wait_for_function(
+                "() => [...document.querySelectorAll('.dualarm-live-dashboard')]"
+                ".every(b => b.dataset.revision)",
+                timeout=120_000,
+            )
         page.evaluate("document.fonts.ready")
         _freeze(page, report)
         page.add_style_tag(content=PRINT_CSS)

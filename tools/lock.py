@@ -1,7 +1,7 @@
 """Write requirements.lock: every Python package the README's two commands install, pinned with
 sha256 hashes, from pyproject.toml's dependencies and its ``test`` extra.
 
-    python tools/lock.py            # refresh the lock (asks PyPI for the newest matching versions)
+    python tools/lock.py            # refresh the lock from PyPI (pins that still fit stay)
     python tools/lock.py --offline  # the same from uv's cache only, without the network
 
 The resolver is uv (``pip install uv``): ``uv pip compile`` reads pyproject.toml directly,
@@ -69,6 +69,8 @@ def uv_command(out: Path, offline: bool) -> list[str]:
 def write_lock(offline: bool = False, lock: Path = LOCK) -> int:
     """Resolve and write ``lock``; return the number of pinned packages."""
     body = lock.with_suffix(".body")
+    if lock.exists():  # uv keeps the pins of its output file where they still fit
+        body.write_text(lock.read_text(encoding="utf-8"), encoding="utf-8")
     try:
         env = {k: v for k, v in os.environ.items() if not k.startswith("UV_")}
         done = subprocess.run(uv_command(body, offline), cwd=ROOT, env=env)

@@ -17,12 +17,15 @@ This script fetches pinned versions through package registries instead and write
   explorer (:mod:`dualarm.views.static_explorer` inlines its minified build into the page);
 * ``viser-client/``  the single-file viser web client, copied from the installed ``viser``
   wheel (it must match the Python package's version), for offline playback of recordings;
+* ``anywidget/``     anywidget's front end for the widget manager (its AMD build, copied from
+  the installed ``anywidget`` wheel), so that the live explorer's dashboard
+  (:mod:`dualarm.views.live_dashboard`) draws in the static book too;
 * ``MANIFEST.json``  what was vendored: versions, checksums, licences.
 
-Every npm tarball is checked against the sha512 integrity pinned below; every viser file is
-checked against the sha256 in the installed wheel's RECORD. The folder is replaced atomically,
-so a failed run leaves the previous copy untouched. A run is a no-op when ``MANIFEST.json``
-already describes the pinned versions.
+Every npm tarball is checked against the sha512 integrity pinned below; every viser and
+anywidget file is checked against the sha256 in the installed wheel's RECORD. The folder is
+replaced atomically, so a failed run leaves the previous copy untouched. A run is a no-op when
+``MANIFEST.json`` already describes the pinned versions.
 
 Usage::
 
@@ -113,6 +116,12 @@ NPM_PINS = (
 #   point both at our copy, whatever the depth of the page;
 # * the manager typesets widget labels with the MathJax 2 call MathJax.Hub.Queue, which
 #   MathJax 3 lacks (a page error): map it onto MathJax 3's typesetPromise.
+#: Files copied from installed wheels: (package, folder in the wheel, folder in ``_vendor/``).
+WHEEL_ASSETS = (
+    ("viser", "viser/client/build/", "viser-client"),
+    ("anywidget", "anywidget/nbextension/", "anywidget"),
+)
+
 WIDGETS_SETUP_JS = """\
 // Written by tools/vendor_assets.py. Loaded after require.js, before embed-amd.js.
 (function () {
@@ -124,6 +133,7 @@ WIDGETS_SETUP_JS = """\
     var paths = {
       "@jupyter-widgets": dist.slice(0, -1),
       "@jupyter-widgets/html-manager/dist": dist.slice(0, -1),
+      anywidget: new URL("anywidget/index", me.src).href,
     };
     if (window.requirejs) {
       window.requirejs.config({ paths: paths });
@@ -210,7 +220,7 @@ def expected_manifest() -> dict:
             p.key: {"name": p.name, "version": p.version, "integrity": p.integrity}
             for p in NPM_PINS
         },
-        "viser": {"version": metadata.version("viser")},
+        **{package: {"version": metadata.version(package)} for package, _, _ in WHEEL_ASSETS},
         "widgets_setup_sha256": hashlib.sha256(WIDGETS_SETUP_JS.encode()).hexdigest(),
         "static_book_sha256": hashlib.sha256(STATIC_BOOK_JS.encode()).hexdigest(),
     }
@@ -285,29 +295,30 @@ def _extract(pin: NpmPin, tarball: Path, out: Path) -> int:
     return n
 
 
-def _copy_viser_client(out: Path) -> dict:
-    """Copy viser's single-file client from the installed wheel, checked against its RECORD."""
-    dist = metadata.distribution("viser")
+def _copy_from_wheel(package: str, prefix: str, out: Path) -> dict:
+    """Copy the files under ``prefix`` of the installed ``package``'s wheel into ``out``, each
+    checked against the sha256 in the wheel's RECORD, with the package's licence."""
+    dist = metadata.distribution(package)
     record = dist.read_text("RECORD") or ""
     files = {}
     for row in csv.reader(record.splitlines()):
-        if row and row[0].startswith("viser/client/build/") and len(row) >= 2 and row[1]:
+        if row and row[0].startswith(prefix) and len(row) >= 2 and row[1]:
             files[row[0]] = row[1]
     if not files:
-        raise VendorError("the installed viser wheel has no viser/client/build/ files")
+        raise VendorError(f"the installed {package} wheel has no {prefix} files")
     for rel, digest in files.items():
         algo, _, b64 = digest.partition("=")
         src = Path(dist.locate_file(rel))
         data = src.read_bytes()
         got = base64.urlsafe_b64encode(hashlib.new(algo, data).digest()).rstrip(b"=").decode()
         if got != b64:
-            raise VendorError(f"{src}: {algo} does not match the viser wheel's RECORD")
-        target = out / "viser-client" / rel.removeprefix("viser/client/build/")
+            raise VendorError(f"{src}: {algo} does not match the {package} wheel's RECORD")
+        target = out / rel.removeprefix(prefix)
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_bytes(data)
     lic = [f for f in (dist.files or []) if f.name.upper().startswith("LICENSE")]
     if lic:
-        (out / "viser-client" / "LICENSE").write_bytes(Path(dist.locate_file(lic[0])).read_bytes())
+        (out / "LICENSE").write_bytes(Path(dist.locate_file(lic[0])).read_bytes())
     return {"version": dist.version, "files": len(files)}
 
 
@@ -323,8 +334,9 @@ def vendor(vendor_dir: Path = VENDOR_DIR, log=print) -> None:
         for pin in NPM_PINS:
             n = _extract(pin, _npm_pack(pin, downloads), stage)
             log(f"vendored {pin.name}@{pin.version} ({n} files, integrity verified)")
-        viser = _copy_viser_client(stage)
-        log(f"vendored viser client {viser['version']} (sha256 verified against the wheel)")
+        for package, prefix, folder in WHEEL_ASSETS:
+            got = _copy_from_wheel(package, prefix, stage / folder)
+            log(f"vendored {package} {got['version']} {prefix} (sha256 verified against the wheel)")
         (stage / "widgets-setup.js").write_text(WIDGETS_SETUP_JS)
         (stage / "static-book.js").write_text(STATIC_BOOK_JS)
         manifest = expected_manifest()
@@ -333,6 +345,7 @@ def vendor(vendor_dir: Path = VENDOR_DIR, log=print) -> None:
             "requirejs": "MIT",
             "html-manager": "BSD-3-Clause",
             "viser": "MIT",
+            "anywidget": "MIT",
             "uplot": "MIT",
         }
         (stage / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")

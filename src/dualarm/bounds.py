@@ -18,7 +18,7 @@ rescaled coordinates r' = W r, which shows that t_max depends on the units of r.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -160,16 +160,38 @@ def path_configurations(scenario: Scenario, n: int = 121) -> np.ndarray:
     return np.array(qs)
 
 
+#: Most :func:`inertia_bounds` results kept (see there).
+INERTIA_CACHE_SIZE = 16
+_inertia_cache: dict[bytes, InertiaBounds] = {}
+
+
 def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaBounds:
     """Properties 1, 4 and 7 evaluated over configurations ``qs`` (default: the desired path).
 
     Uses the true parameters of ``scenario.system`` (the Lyapunov function of Theorem 1 is built
-    on the true H).
+    on the true H). The result depends only on the plant and the configurations, not on the
+    gains, while an explorer asks for t_max (26) on every change of a gain: the last
+    :data:`INERTIA_CACHE_SIZE` results are kept, keyed by the bytes of those inputs, and a kept
+    one is returned as a copy.
     """
     if qs is None:
         qs = path_configurations(scenario)
     qs = np.atleast_2d(np.asarray(qs, dtype=float))
     system = scenario.system
+    key = b"|".join(
+        np.ascontiguousarray(a, dtype=float).tobytes() + repr(np.shape(a)).encode()
+        for a in (qs, system.beta, system.lengths, system.geom)
+    )
+    if key not in _inertia_cache:
+        if len(_inertia_cache) >= INERTIA_CACHE_SIZE:
+            _inertia_cache.pop(next(iter(_inertia_cache)))  # the oldest
+        _inertia_cache[key] = _inertia_bounds(system, qs)
+    b = _inertia_cache[key]
+    return replace(b, k_arm_lo=b.k_arm_lo.copy(), k_arm_hi=b.k_arm_hi.copy())
+
+
+def _inertia_bounds(system, qs: np.ndarray) -> InertiaBounds:
+    """:func:`inertia_bounds` computed, for the plant ``system`` at the configurations ``qs``."""
     beta, lengths, geom = system.beta, system.lengths, system.geom
     z = np.zeros(6)
     arm_lo, arm_hi = np.full(2, np.inf), np.zeros(2)

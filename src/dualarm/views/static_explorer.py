@@ -421,6 +421,8 @@ def uplot_assets(vendor_dir: Path | None = None) -> tuple[str, str]:
 
 
 _SCRIPT = Path(__file__).with_name("static_explorer.js")
+#: The run's panels, shared with the live explorer (:mod:`dualarm.views.live_dashboard`).
+DASHBOARD_SCRIPT = Path(__file__).with_name("dashboard.js")
 
 
 def explorer_html(data: ExplorerData, vendor_dir: Path | None = None) -> str:
@@ -432,7 +434,7 @@ def explorer_html(data: ExplorerData, vendor_dir: Path | None = None) -> str:
     js_lib, css_lib = uplot_assets(vendor_dir)
     payload = json.dumps(_payload(data), separators=(",", ":"), allow_nan=False)
     uid = "dse-" + hashlib.sha1(payload.encode()).hexdigest()[:10]
-    script = _SCRIPT.read_text(encoding="utf-8")
+    script = DASHBOARD_SCRIPT.read_text(encoding="utf-8") + _SCRIPT.read_text(encoding="utf-8")
 
     def slider(key: str, label: str, values: tuple) -> str:
         mid = (len(values) - 1) // 2

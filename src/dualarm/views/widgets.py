@@ -2,10 +2,12 @@
 
 :func:`gain_explorer` returns an ipywidgets UI (a :class:`GainExplorer`, itself a ``VBox``).
 Every slider has ``continuous_update=False``: releasing it re-runs :func:`dualarm.simulate`
-and redraws one dashboard figure in place (one ``Image`` widget whose PNG is replaced, so no
-pile of figures), with a status line saying whether the run diverged and why, the reaching-time
-bound t_max of (26) and the measured reaching time. A button puts every slider back to the
-paper's values.
+and redraws one dashboard in place (no pile of figures), with a status line saying whether the
+run diverged and why, the reaching-time bound t_max of (26) and the measured reaching time. The
+dashboard is drawn in the browser by uPlot (:class:`dualarm.views.live_dashboard.LiveDashboard`:
+the kernel sends the run's curves, not a picture); where uPlot is not vendored it is one
+``Image`` widget whose matplotlib PNG is replaced (:class:`Dashboard`). A button puts every
+slider back to the paper's values.
 
 The work is done by plain functions of the slider values, testable without a kernel:
 
@@ -486,13 +488,18 @@ def explorer_update(
     )
     if draw and len(result.t) > 1:
         view = Dashboard() if view is None else view
-        variant = variant_label(scenario)
-        head_title = f"{title} ({variant})" if variant else f"{title} (the paper's gains)"
-        out.figure = view.update(result, out.t_max, out.t_reach, head_title)
+        out.figure = view.update(result, out.t_max, out.t_reach, variant_title(scenario, title))
         out.png = view.png()
     out.elapsed = time.perf_counter() - t0
     out.timings["total"] = out.elapsed
     return out
+
+
+def variant_title(scenario: Scenario, title: str = "Gain explorer") -> str:
+    """``title`` and the gains of ``scenario`` that differ from the paper's, or "(the paper's
+    gains)" (:func:`dualarm.views.plots.variant_label`)."""
+    variant = variant_label(scenario)
+    return f"{title} ({variant})" if variant else f"{title} (the paper's gains)"
 
 
 def _make_slider(key: str, value: float):
@@ -542,11 +549,13 @@ class _SliderExplorer(w.VBox, Generic[_Out]):
         image_max_width: str,
         css_class: str,
         run: bool,
+        image: w.DOMWidget | None = None,
     ):
         self.base_scenario = base_scenario
         self.base = base
         self.sliders = sliders
-        self.image = w.Image(format="png", layout=w.Layout(width="100%", max_width=image_max_width))
+        layout = w.Layout(width="100%", max_width=image_max_width)
+        self.image = w.Image(format="png", layout=layout) if image is None else image
         self.status = w.HTML(value="<i>not run yet</i>")
         self.reset_button = reset_button
         self.last: _Out | None = None
@@ -647,8 +656,10 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
     Attributes
     ----------
     sliders : dict[str, ipywidgets widget]
-    image : ipywidgets.Image
-        The dashboard, replaced in place on every update.
+    image : LiveDashboard or ipywidgets.Image
+        The dashboard, redrawn in place on every update: drawn in the browser by uPlot
+        (:class:`dualarm.views.live_dashboard.LiveDashboard`), or, where uPlot is not
+        vendored or ``browser_drawing`` is False, a PNG drawn by matplotlib (:class:`Dashboard`).
     status : ipywidgets.HTML
         The message of the last update.
     reset_button : ipywidgets.Button
@@ -656,9 +667,20 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
     last : ExplorerOutput or None
     """
 
-    def __init__(self, scenario: Scenario | None = None, t_final: float = 8.0, run: bool = True):
+    def __init__(
+        self,
+        scenario: Scenario | None = None,
+        t_final: float = 8.0,
+        run: bool = True,
+        browser_drawing: bool | None = None,
+    ):
+        from dualarm.views import live_dashboard  # imports this module's neighbours
+
         base_scenario = paper_scenario() if scenario is None else scenario
         base = base_values(base_scenario, t_final)
+        if browser_drawing is None:
+            browser_drawing = live_dashboard.available()
+        self._live = live_dashboard.LiveDashboard() if browser_drawing else None
         super().__init__(
             base_scenario,
             base,
@@ -667,6 +689,7 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
             image_max_width="900px",
             css_class="dualarm-explorer",
             run=run,
+            image=self._live,
         )
 
     def _controls(self) -> w.Box:
@@ -680,13 +703,25 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
         )
 
     def _compute(self, values: dict) -> ExplorerOutput:
-        if self._view is None:
-            self._view = Dashboard()
-        return explorer_update(values, self.base_scenario, view=self._view)
+        if self._live is None:
+            if self._view is None:
+                self._view = Dashboard()
+            return explorer_update(values, self.base_scenario, view=self._view)
+        t0 = time.perf_counter()
+        out = explorer_update(values, self.base_scenario, draw=False)
+        if out.result is not None and len(out.result.t) > 1:
+            title = variant_title(out.scenario)
+            self._live.show(out.result, out.t_max, out.t_reach, title)
+        out.elapsed = time.perf_counter() - t0
+        out.timings["total"] = out.elapsed
+        return out
 
 
 def gain_explorer(
-    scenario: Scenario | None = None, t_final: float = 8.0, run: bool = True
+    scenario: Scenario | None = None,
+    t_final: float = 8.0,
+    run: bool = True,
+    browser_drawing: bool | None = None,
 ) -> GainExplorer:
     """An ipywidgets UI to vary the gains of ``scenario`` (default: the paper's) and re-simulate.
 
@@ -698,6 +733,10 @@ def gain_explorer(
         Initial value of the t_final slider, s.
     run : bool
         Simulate and draw once at construction.
+    browser_drawing : bool, optional
+        Draw the dashboard in the browser with uPlot (True; the kernel then only simulates and
+        sends the curves) or as a matplotlib PNG (False). Default: in the browser whenever
+        uPlot is vendored (:func:`dualarm.views.live_dashboard.available`).
 
     Returns
     -------
@@ -707,7 +746,9 @@ def gain_explorer(
     """
     _check_factory(scenario, "scenario", run)
     t_final = _check_t_final(t_final)
-    return GainExplorer(scenario, t_final=t_final, run=run)
+    if browser_drawing is not None and not isinstance(browser_drawing, bool):
+        raise TypeError(f"browser_drawing must be True, False or None, got {browser_drawing!r}")
+    return GainExplorer(scenario, t_final=t_final, run=run, browser_drawing=browser_drawing)
 
 
 #: Most panels a precomputed grid holds (each is one simulation and one figure).

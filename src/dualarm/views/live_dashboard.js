@@ -1,0 +1,45 @@
+// The live explorer's dashboard: an anywidget module (dualarm.views.live_dashboard inlines
+// uPlot and dashboard.js before it). The kernel sends a run as float32 curves (the binary
+// trait "curves", one curve after the other) and their description (the trait "meta"); the
+// browser draws them with uPlot and swaps each new run in with setData, so an update costs
+// the simulation, not a new figure.
+function render({ model, el }) {
+  const root = document.createElement("div");
+  root.className = "dualarm-live-dashboard";
+  const title = document.createElement("div");
+  title.className = "dld-title";
+  const charts = document.createElement("div");
+  charts.className = "dld-charts";
+  root.append(title, charts);
+  el.appendChild(root);
+  const C = model.get("meta").colors;
+  const width = Math.max(300, Math.floor((el.clientWidth || root.clientWidth || 900) / 2) - 12);
+  const key = "dld-" + Math.random().toString(36).slice(2);
+  const board = dualarmDashboard(uPlot, charts, C, { width, logSwitching: false, syncKey: key });
+
+  function draw() {
+    const m = model.get("meta");
+    const dv = model.get("curves");
+    if (!m.series || !dv || !dv.byteLength) return;
+    const f = new Float32Array(dv.buffer, dv.byteOffset, dv.byteLength / 4);
+    const n = m.n;
+    const c = { band: m.band, bandTh: m.bandTh };
+    m.series.forEach((name, k) => {
+      const out = new Array(n);
+      for (let i = 0; i < n; i++) {
+        const v = f[k * n + i];
+        out[i] = Number.isNaN(v) ? null : v;
+      }
+      c[name] = out;
+    });
+    board.set(c.t, c.t, c, { tMax: m.tMax, tReach: m.tReach });
+    title.textContent = m.title;
+    root.setAttribute("aria-label", m.alt);
+    root.dataset.revision = String(m.revision);
+  }
+  // The kernel sets curves and meta in one message; meta's change event comes after both.
+  model.on("change:meta", draw);
+  draw();
+  return () => model.off("change:meta", draw);
+}
+export default { render };
