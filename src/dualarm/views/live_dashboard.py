@@ -150,7 +150,7 @@ class LiveDashboard(anywidget.AnyWidget):
 
     def __init__(self) -> None:
         esm, css = _module()
-        super().__init__(_esm=esm, _css=css, meta={"colors": _colors(), "revision": 0})
+        super().__init__(_esm=esm, _css=css, meta={"colors": style.chart_colors(), "revision": 0})
         self.add_class("dualarm-live-dashboard-widget")
 
     def show(
@@ -180,23 +180,10 @@ class LiveDashboard(anywidget.AnyWidget):
                 "tReach": _finite(t_reach),
                 "title": head,
                 "alt": f"{ALT}. {head}",
-                "colors": _colors(),
+                "colors": style.chart_colors(),
                 "revision": int(self.meta.get("revision", 0)) + 1,
             }
 
 
 def _finite(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
-
-
-def _colors() -> dict:
-    return {
-        "actual": style.ROLE["actual"],
-        "desired": style.ROLE["desired"],
-        "bound": style.ROLE["bound"],
-        "reach": style.OKABE_ITO["bluish_green"],
-        "cycle": [
-            style.OKABE_ITO[k]
-            for k in ("blue", "vermillion", "bluish_green", "orange", "reddish_purple")
-        ],
-    }

@@ -389,16 +389,7 @@ def _payload(data: ExplorerData) -> dict:
         "fnd": [_finite(v) for v in data.f_nd],
         "series": [k for k, _, _ in SERIES],
         "runs": runs,
-        "colors": {
-            "actual": style.ROLE["actual"],
-            "desired": style.ROLE["desired"],
-            "bound": style.ROLE["bound"],
-            "reach": style.OKABE_ITO["bluish_green"],
-            "cycle": [
-                style.OKABE_ITO[k]
-                for k in ("blue", "vermillion", "bluish_green", "orange", "reddish_purple")
-            ],
-        },
+        "colors": style.chart_colors(),
     }
 
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 from cycler import cycler
 from matplotlib import rc_context, rcParams
 
-__all__ = ["OKABE_ITO", "ROLE", "RC", "use", "context"]
+__all__ = ["OKABE_ITO", "ROLE", "RC", "chart_colors", "use", "context"]
 
 #: The eight Okabe-Ito colours (Okabe & Ito 2008), by name.
 OKABE_ITO: dict[str, str] = {
@@ -92,6 +92,26 @@ RC: dict[str, object] = {
     "lines.linewidth": 1.8,
     "font.size": 11,
 }
+
+
+def chart_colors() -> dict:
+    """The colours of the charts drawn in the browser (uPlot): the roles and a cycle.
+
+    Returns
+    -------
+    dict
+        ``actual``, ``desired``, ``bound``, ``reach`` (the measured reaching time) and
+        ``cycle`` (five Okabe-Ito colours for the curves of one panel), as CSS colours.
+    """
+    return {
+        "actual": ROLE["actual"],
+        "desired": ROLE["desired"],
+        "bound": ROLE["bound"],
+        "reach": OKABE_ITO["bluish_green"],
+        "cycle": [
+            OKABE_ITO[k] for k in ("blue", "vermillion", "bluish_green", "orange", "reddish_purple")
+        ],
+    }
 
 
 def use() -> None:
