@@ -171,7 +171,7 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
     Uses the true parameters of ``scenario.system`` (the Lyapunov function of Theorem 1 is built
     on the true H). The result depends only on the plant and the configurations, not on the
     gains, while an explorer asks for t_max (26) on every change of a gain: the last
-    :data:`INERTIA_CACHE_SIZE` results are kept, keyed by the bytes of those inputs, and a kept
+    ``INERTIA_CACHE_SIZE`` results are kept, keyed by the bytes of those inputs, and a kept
     one is returned as a copy.
     """
     if qs is None:

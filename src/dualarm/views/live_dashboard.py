@@ -10,7 +10,7 @@ vendored uPlot, the panels the static explorer also draws (``dashboard.js``) and
 min-max decimated (:func:`dualarm.views.static_explorer.minmax_decimate`) to at most
 :data:`BUCKETS` buckets, so chattering keeps its envelope.
 
-The same panels as the PNG dashboard (:class:`dualarm.views.widgets.Dashboard`, Figs. 3-8):
+The same panels as the PNG dashboard (``dualarm.views.widgets.Dashboard``, Figs. 3-8):
 tracking errors e_x, e_theta with the precision band +-Delta_i/K_p,i; internal force; contact
 force f_n against f_nd; the switching functions s_i / Delta_i with the layer +-1, t_max (26) and
 the measured reaching time; the torques of both robots.

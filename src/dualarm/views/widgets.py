@@ -6,7 +6,7 @@ and redraws one dashboard in place (no pile of figures), with a status line sayi
 run diverged and why, the reaching-time bound t_max of (26) and the measured reaching time. The
 dashboard is drawn in the browser by uPlot (:class:`dualarm.views.live_dashboard.LiveDashboard`:
 the kernel sends the run's curves, not a picture); where uPlot is not vendored it is one
-``Image`` widget whose matplotlib PNG is replaced (:class:`Dashboard`). A button puts every
+``Image`` widget whose matplotlib PNG is replaced (``Dashboard``). A button puts every
 slider back to the paper's values.
 
 The work is done by plain functions of the slider values, testable without a kernel:
@@ -659,7 +659,7 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
     image : LiveDashboard or ipywidgets.Image
         The dashboard, redrawn in place on every update: drawn in the browser by uPlot
         (:class:`dualarm.views.live_dashboard.LiveDashboard`), or, where uPlot is not
-        vendored or ``browser_drawing`` is False, a PNG drawn by matplotlib (:class:`Dashboard`).
+        vendored or ``browser_drawing`` is False, a PNG drawn by matplotlib (``Dashboard``).
     status : ipywidgets.HTML
         The message of the last update.
     reset_button : ipywidgets.Button
