@@ -33,8 +33,9 @@ from dualarm.views import style
 
 __all__ = ["ALT", "BUCKETS", "CURVES", "LiveDashboard", "available", "dashboard_curves"]
 
-#: Time buckets of a run on the page; each gives its minimum and maximum (two points).
-BUCKETS = 1000
+#: Time buckets of a run on the page; each gives its minimum and maximum (two points). A panel's
+#: plot area is about 380 px wide: at least one bucket per pixel column keeps every extreme.
+BUCKETS = 500
 
 #: The curves sent per run, in order: name -> what it is (units as on the page).
 CURVES = (
