@@ -14,7 +14,7 @@ from __future__ import annotations
 import contextlib
 import re
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from conftest import CHROMIUM, CHROMIUM_ARGS, ROOT, open_offline_page, run_jupyterlab
@@ -26,18 +26,21 @@ _VIEW = (
     "(document.querySelector('.dualarm-explorer .dualarm-live-dashboard') || "
     "document.querySelector('.dualarm-explorer img'))"
 )
-_STATE = """
+_STATE = (
+    """
 () => {
   const ex = document.querySelector('.dualarm-explorer');
   if (!ex) return null;
-  const live = ex.querySelector('.dualarm-live-dashboard');
-  const img = ex.querySelector('img');
+  const view = """
+    + _VIEW
+    + """;
   const st = ex.querySelector('.widget-html-content');
-  const src = live ? (live.dataset.revision ? 'revision ' + live.dataset.revision : null)
-    : img ? img.getAttribute('src') : null;
+  const src = !view ? null : view.tagName === 'IMG' ? view.getAttribute('src')
+    : view.dataset.revision ? 'revision ' + view.dataset.revision : null;
   return {src, status: st ? st.innerText : '', canvases: ex.querySelectorAll('canvas').length};
 }
 """
+)
 
 
 @dataclass
@@ -52,7 +55,8 @@ class Release:
     same_image: bool  # the same dashboard element (uPlot charts or <img>), redrawn in place
     readout: str  # the K_p slider's readout afterwards
     outside: list  # requests and websockets to other hosts
-    chapter_unchanged: bool  # book/08_simulation.md has the same bytes afterwards
+    # book/08_simulation.md has the same bytes afterwards (None until the server has stopped)
+    chapter_unchanged: bool | None = None
 
 
 def release_slider(tmp: Path) -> Release:
@@ -78,8 +82,7 @@ def release_slider(tmp: Path) -> Release:
             browser.close()
             with contextlib.suppress(OSError):
                 lab.stop_kernels()
-    release.chapter_unchanged = chapter.read_bytes() == text
-    return release
+    return replace(release, chapter_unchanged=chapter.read_bytes() == text)
 
 
 def _release(page, t_start: float) -> Release:
@@ -137,5 +140,4 @@ def _release(page, t_start: float) -> Release:
         same_image=same == "1",
         readout=slider.first.locator(".widget-readout").inner_text().strip(),
         outside=list(page.outside),
-        chapter_unchanged=False,  # set by release_slider once the server has stopped
     )

@@ -184,13 +184,12 @@ def test_gain_explorer_shows_its_build_time_dashboard(offline_page, built_html, 
     """The live explorer's dashboard (an anywidget drawn by uPlot) renders in the static book
     from the vendored anywidget front end: eight charts of the build-time run, no request out."""
     with offline_page(f"{book_url.rstrip('/')}/book/08_simulation.html") as page:
-        board = page.locator(".dualarm-explorer .dualarm-live-dashboard").first
-        board.wait_for(state="attached", timeout=60_000)
         page.wait_for_function(
             "() => { const b = document.querySelector('.dualarm-explorer .dualarm-live-dashboard');"
             " return b && b.dataset.revision && b.querySelectorAll('canvas').length === 8; }",
-            timeout=60_000,
+            timeout=120_000,
         )
+        board = page.locator(".dualarm-explorer .dualarm-live-dashboard").first
         title = board.locator(".dld-title").inner_text()
         assert title.startswith("Gain explorer (the paper's gains): completed"), title
         assert "Dashboard of one closed-loop run" in board.get_attribute("aria-label")

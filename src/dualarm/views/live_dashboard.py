@@ -132,7 +132,7 @@ def dashboard_curves(result: SimResult, buckets: int = BUCKETS) -> np.ndarray:
 
 
 class LiveDashboard(anywidget.AnyWidget):
-    """The eight panels of a run, drawn by uPlot in the browser; :meth:`show` sends a run.
+    """The eight panels of a run, drawn by uPlot in the browser; :meth:`update` sends a run.
 
     Attributes
     ----------
@@ -154,7 +154,7 @@ class LiveDashboard(anywidget.AnyWidget):
         super().__init__(_esm=esm, _css=css, meta={"colors": style.chart_colors(), "revision": 0})
         self.add_class("dualarm-live-dashboard-widget")
 
-    def show(
+    def update(
         self,
         result: SimResult,
         t_max: float = math.nan,
@@ -163,7 +163,10 @@ class LiveDashboard(anywidget.AnyWidget):
     ) -> None:
         """Send ``result`` (with t_max (26) and the measured reaching time) to the page.
 
-        ``title`` heads the dashboard, followed by whether the run completed.
+        The same call as ``dualarm.views.widgets.Dashboard.update``, so that
+        :func:`dualarm.views.widgets.explorer_update` draws on either; it returns None, as no
+        figure is drawn in the kernel. ``title`` heads the dashboard, followed by whether the
+        run completed.
         """
         c = dashboard_curves(result)
         g = result.scenario.gains

@@ -60,7 +60,7 @@ from dualarm.bounds import (
 )
 from dualarm.scenario import Scenario, paper_scenario
 from dualarm.simulate import SimResult, simulate
-from dualarm.views import style
+from dualarm.views import live_dashboard, style
 from dualarm.views.plots import reaching_phase, variant_label
 from dualarm.views.progress import progress_steps
 
@@ -415,7 +415,7 @@ def explorer_update(
     base_scenario: Scenario | None = None,
     *,
     draw: bool = True,
-    view: Dashboard | None = None,
+    view: Dashboard | live_dashboard.LiveDashboard | None = None,
     title: str = "Gain explorer",
 ) -> ExplorerOutput:
     """Re-simulate with exactly the slider ``values`` and redraw; never raises for bad values.
@@ -428,8 +428,10 @@ def explorer_update(
         Default: the paper's.
     draw : bool
         Draw the dashboard and its PNG (False: only simulate, e.g. in tests).
-    view : Dashboard, optional
-        Redraw this dashboard in place (what the explorer does); default a new one.
+    view : Dashboard or LiveDashboard, optional
+        Redraw this dashboard in place (what the explorer does); default a new ``Dashboard``.
+        A :class:`~dualarm.views.live_dashboard.LiveDashboard` draws in the browser, so the
+        output then has no figure and no PNG.
     title : str
         Head of the figure's title; the gains that differ from the paper's follow it
         (:func:`dualarm.views.plots.variant_label`), then the run's outcome.
@@ -488,18 +490,14 @@ def explorer_update(
     )
     if draw and len(result.t) > 1:
         view = Dashboard() if view is None else view
-        out.figure = view.update(result, out.t_max, out.t_reach, variant_title(scenario, title))
-        out.png = view.png()
+        variant = variant_label(scenario)
+        head_title = f"{title} ({variant})" if variant else f"{title} (the paper's gains)"
+        out.figure = view.update(result, out.t_max, out.t_reach, head_title)
+        if out.figure is not None:  # a LiveDashboard draws in the browser: no PNG to send
+            out.png = view.png()
     out.elapsed = time.perf_counter() - t0
     out.timings["total"] = out.elapsed
     return out
-
-
-def variant_title(scenario: Scenario, title: str = "Gain explorer") -> str:
-    """``title`` and the gains of ``scenario`` that differ from the paper's, or "(the paper's
-    gains)" (:func:`dualarm.views.plots.variant_label`)."""
-    variant = variant_label(scenario)
-    return f"{title} ({variant})" if variant else f"{title} (the paper's gains)"
 
 
 def _make_slider(key: str, value: float):
@@ -674,8 +672,6 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
         run: bool = True,
         browser_drawing: bool | None = None,
     ):
-        from dualarm.views import live_dashboard  # imports this module's neighbours
-
         base_scenario = paper_scenario() if scenario is None else scenario
         base = base_values(base_scenario, t_final)
         if browser_drawing is None:
@@ -703,18 +699,9 @@ class GainExplorer(_SliderExplorer[ExplorerOutput]):
         )
 
     def _compute(self, values: dict) -> ExplorerOutput:
-        if self._live is None:
-            if self._view is None:
-                self._view = Dashboard()
-            return explorer_update(values, self.base_scenario, view=self._view)
-        t0 = time.perf_counter()
-        out = explorer_update(values, self.base_scenario, draw=False)
-        if out.result is not None and len(out.result.t) > 1:
-            title = variant_title(out.scenario)
-            self._live.show(out.result, out.t_max, out.t_reach, title)
-        out.elapsed = time.perf_counter() - t0
-        out.timings["total"] = out.elapsed
-        return out
+        if self._view is None:
+            self._view = Dashboard() if self._live is None else self._live
+        return explorer_update(values, self.base_scenario, view=self._view)
 
 
 def gain_explorer(
