@@ -249,7 +249,11 @@ def _js_kernel(kernel: Kernel) -> list[str]:
     pr = _JS()
     arrays = [a for a, _ in kernel.arrays]
     args = [*arrays, *kernel.scalars, *(a for a, _, _ in kernel.records)]
-    lines = [f"/** {kernel.doc} ({_count(kernel)} operations) */",
+    doc = kernel.doc
+    if kernel.record is not None:  # a loop passes the record it got before: no allocation
+        args.append("out")
+        doc += " Into out when given (a record of this function), else into a new record."
+    lines = [f"/** {doc} ({_count(kernel)} operations) */",
              f"export function {kernel.name}({', '.join(args)}) {{"]  # fmt: skip
     for arg, f in _used_fields(kernel, reps, reduced):
         lines.append(f"  const {arg}_{f} = {arg}.{f};")
@@ -257,9 +261,9 @@ def _js_kernel(kernel: Kernel) -> list[str]:
         lines.append(f"  const {sym} = {pr.doprint(e)};")
     if kernel.record is not None:
         fields = [n for n, _ in kernel.outputs]
-        lines.append("  return {")
-        lines += [f"    {f}: {pr.doprint(e)}," for f, e in zip(fields, reduced, strict=True)]
-        lines.append("  };")
+        lines.append("  if (out === undefined) out = {};")
+        lines += [f"  out.{f} = {pr.doprint(e)};" for f, e in zip(fields, reduced, strict=True)]
+        lines.append("  return out;")
     else:
         shapes = dict(kernel.arrays)
         for (name, _), e in zip(kernel.outputs, reduced, strict=True):

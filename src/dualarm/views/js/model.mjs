@@ -58,8 +58,8 @@ export const ROW_LAYOUT = [
   ["constraint_residual", 43, 1],
 ];
 
-/** One arm's J_i (1) (rows x, y), J_i^{-1}, M_i and G_i (34) from its trig atoms. (65 operations) */
-export function arm_position_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g) {
+/** One arm's J_i (1) (rows x, y), J_i^{-1}, M_i and G_i (34) from its trig atoms. Into out when given (a record of this function), else into a new record. (65 operations) */
+export function arm_position_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g, out) {
   const e0 = L1*s1;
   const e1 = L2*s12;
   const e2 = L3*s123;
@@ -82,36 +82,36 @@ export function arm_position_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3,
   const e19 = beta3 + e16;
   const e20 = beta6*c123*g;
   const e21 = beta5*c12*g + e20;
-  return {
-    J11: -e0 - e3,
-    J12: -e3,
-    J13: -e2,
-    J21: e4 + e7,
-    J22: e7,
-    J23: e6,
-    Ji11: c12*e9,
-    Ji12: e9*s12,
-    Ji13: e10*s3,
-    Ji21: e12*(-e4 - e5),
-    Ji22: e12*(-e0 - e1),
-    Ji23: -e10*e11*(L1*s23 + L2*s3),
-    Ji31: c1*e13,
-    Ji32: e13*s1,
-    Ji33: e13*(L2*s2 + L3*s23),
-    M11: beta1 + 2*e14 + 2*e15 + e17,
-    M12: e14 + e15 + e18,
-    M13: e15 + e19,
-    M22: e18,
-    M23: e19,
-    M33: beta3,
-    G1: beta4*c1*g + e21,
-    G2: e21,
-    G3: e20,
-  };
+  if (out === undefined) out = {};
+  out.J11 = -e0 - e3;
+  out.J12 = -e3;
+  out.J13 = -e2;
+  out.J21 = e4 + e7;
+  out.J22 = e7;
+  out.J23 = e6;
+  out.Ji11 = c12*e9;
+  out.Ji12 = e9*s12;
+  out.Ji13 = e10*s3;
+  out.Ji21 = e12*(-e4 - e5);
+  out.Ji22 = e12*(-e0 - e1);
+  out.Ji23 = -e10*e11*(L1*s23 + L2*s3);
+  out.Ji31 = c1*e13;
+  out.Ji32 = e13*s1;
+  out.Ji33 = e13*(L2*s2 + L3*s23);
+  out.M11 = beta1 + 2*e14 + 2*e15 + e17;
+  out.M12 = e14 + e15 + e18;
+  out.M13 = e15 + e19;
+  out.M22 = e18;
+  out.M23 = e19;
+  out.M33 = beta3;
+  out.G1 = beta4*c1*g + e21;
+  out.G2 = e21;
+  out.G3 = e20;
+  return out;
 }
 
-/** One arm's hand acceleration bias Jdot_i qd_i (x, y) and C_i qd_i (34). (48 operations) */
-export function arm_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g, qd1, qd2, qd3) {
+/** One arm's hand acceleration bias Jdot_i qd_i (x, y) and C_i qd_i (34). Into out when given (a record of this function), else into a new record. (48 operations) */
+export function arm_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g, qd1, qd2, qd3, out) {
   const e0 = L1*(qd1*qd1);
   const e1 = qd1 + qd2;
   const e2 = L2*(e1*e1);
@@ -123,17 +123,17 @@ export function arm_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23
   const e8 = beta6*s3;
   const e9 = L2*e8*qd3*(e4 + 2*qd2 + qd3);
   const e10 = e0*e7;
-  return {
-    Jdqd1: -c1*e0 - c12*e2 - c123*e3,
-    Jdqd2: -e0*s1 - e2*s12 - e3*s123,
-    Cqd1: -L1*e5*e6*qd2 - L1*e7*(e5 + qd3)*(qd2 + qd3) - e9,
-    Cqd2: e0*e6 + e10 - e9,
-    Cqd3: e10 + e2*e8,
-  };
+  if (out === undefined) out = {};
+  out.Jdqd1 = -c1*e0 - c12*e2 - c123*e3;
+  out.Jdqd2 = -e0*s1 - e2*s12 - e3*s123;
+  out.Cqd1 = -L1*e5*e6*qd2 - L1*e7*(e5 + qd3)*(qd2 + qd3) - e9;
+  out.Cqd2 = e0*e6 + e10 - e9;
+  out.Cqd3 = e10 + e2*e8;
+  return out;
 }
 
-/** One arm's Jdot_i (rows x, y) along its joint rates, from its trig atoms. (21 operations) */
-export function arm_jacobian_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3) {
+/** One arm's Jdot_i (rows x, y) along its joint rates, from its trig atoms. Into out when given (a record of this function), else into a new record. (21 operations) */
+export function arm_jacobian_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3, out) {
   const e0 = L1*qd1;
   const e1 = qd1 + qd2;
   const e2 = L2*e1;
@@ -142,29 +142,29 @@ export function arm_jacobian_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3
   const e5 = c12*e2 + e4;
   const e6 = e3*s123;
   const e7 = e2*s12 + e6;
-  return {
-    Jd11: -c1*e0 - e5,
-    Jd12: -e5,
-    Jd13: -e4,
-    Jd21: -e0*s1 - e7,
-    Jd22: -e7,
-    Jd23: -e6,
-  };
+  if (out === undefined) out = {};
+  out.Jd11 = -c1*e0 - e5;
+  out.Jd12 = -e5;
+  out.Jd13 = -e4;
+  out.Jd21 = -e0*s1 - e7;
+  out.Jd22 = -e7;
+  out.Jd23 = -e6;
+  return out;
 }
 
-/** One arm's hand pose x^i = [x_e, y_e, theta_e] from its joint angles (Section IV). (18 operations) */
-export function arm_pose_terms(q1, q2, q3, L1, L2, L3) {
+/** One arm's hand pose x^i = [x_e, y_e, theta_e] from its joint angles (Section IV). Into out when given (a record of this function), else into a new record. (18 operations) */
+export function arm_pose_terms(q1, q2, q3, L1, L2, L3, out) {
   const e0 = q1 + q2;
   const e1 = e0 + q3;
-  return {
-    xe: L1*Math.cos(q1) + L2*Math.cos(e0) + L3*Math.cos(e1),
-    ye: L1*Math.sin(q1) + L2*Math.sin(e0) + L3*Math.sin(e1),
-    thetae: e1,
-  };
+  if (out === undefined) out = {};
+  out.xe = L1*Math.cos(q1) + L2*Math.cos(e0) + L3*Math.cos(e1);
+  out.ye = L1*Math.sin(q1) + L2*Math.sin(e0) + L3*Math.sin(e1);
+  out.thetae = e1;
+  return out;
 }
 
-/** V_i = A_i^{-1} P and the joint rates q_i' = V_i r_p' on the constraint manifold (17). (39 operations) */
-export function manifold_velocity_terms(x, y, xd, thd, p1, p2) {
+/** V_i = A_i^{-1} P and the joint rates q_i' = V_i r_p' on the constraint manifold (17). Into out when given (a record of this function), else into a new record. (39 operations) */
+export function manifold_velocity_terms(x, y, xd, thd, p1, p2, out) {
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -190,31 +190,31 @@ export function manifold_velocity_terms(x, y, xd, thd, p1, p2) {
   const e4 = -e0*p2_Ji12 - p2_Ji11;
   const e5 = -e0*p2_Ji22 - p2_Ji21;
   const e6 = -e0*p2_Ji32 - p2_Ji31;
-  return {
-    V111: e1,
-    V112: p1_Ji13,
-    V121: e2,
-    V122: p1_Ji23,
-    V131: e3,
-    V132: p1_Ji33,
-    V211: e4,
-    V212: -p2_Ji13,
-    V221: e5,
-    V222: -p2_Ji23,
-    V231: e6,
-    V232: -p2_Ji33,
-    qd11: e1*xd + p1_Ji13*thd,
-    qd12: e2*xd + p1_Ji23*thd,
-    qd13: e3*xd + p1_Ji33*thd,
-    qd21: e4*xd - p2_Ji13*thd,
-    qd22: e5*xd - p2_Ji23*thd,
-    qd23: e6*xd - p2_Ji33*thd,
-    yd: -e0*xd,
-  };
+  if (out === undefined) out = {};
+  out.V111 = e1;
+  out.V112 = p1_Ji13;
+  out.V121 = e2;
+  out.V122 = p1_Ji23;
+  out.V131 = e3;
+  out.V132 = p1_Ji33;
+  out.V211 = e4;
+  out.V212 = -p2_Ji13;
+  out.V221 = e5;
+  out.V222 = -p2_Ji23;
+  out.V231 = e6;
+  out.V232 = -p2_Ji33;
+  out.qd11 = e1*xd + p1_Ji13*thd;
+  out.qd12 = e2*xd + p1_Ji23*thd;
+  out.qd13 = e3*xd + p1_Ji33*thd;
+  out.qd21 = e4*xd - p2_Ji13*thd;
+  out.qd22 = e5*xd - p2_Ji23*thd;
+  out.qd23 = e6*xd - p2_Ji33*thd;
+  out.yd = -e0*xd;
+  return out;
 }
 
-/** H_pp^{-1}, the bias r_0 and the force pieces of the reduced model on the manifold. (345 operations) */
-export function manifold_dynamics_terms(x, y, xd, yd, m0, I0, g, alpha, p1, p2, r1, r2, v, dist) {
+/** H_pp^{-1}, the bias r_0 and the force pieces of the reduced model on the manifold. Into out when given (a record of this function), else into a new record. (345 operations) */
+export function manifold_dynamics_terms(x, y, xd, yd, m0, I0, g, alpha, p1, p2, r1, r2, v, dist, out) {
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -319,35 +319,35 @@ export function manifold_dynamics_terms(x, y, xd, yd, m0, I0, g, alpha, p1, p2, 
   const e34 = -dist_f2z + e29*p2_M13 + e30*p2_M23 + e31*p2_M33 - p2_G3 - r2_Cqd3;
   const e35 = alpha*m0;
   const e36 = 1 - alpha;
-  return {
-    Hi11: e15*e6,
-    Hi12: -e15*e7,
-    Hi22: e14*e15,
-    r01: -dist_f0x + e18*e19 + e25*v_V111 + e26*v_V121 + e27*v_V131 + e32*v_V211 + e33*v_V221 + e34*v_V231,
-    r02: -dist_f0z + e25*v_V112 + e26*v_V122 + e27*v_V132 + e32*v_V212 + e33*v_V222 + e34*v_V232,
-    g011: -alpha*dist_f0x + e25*p1_Ji11 + e26*p1_Ji21 + e27*p1_Ji31,
-    g012: -alpha*e18 + e25*p1_Ji12 + e26*p1_Ji22 + e27*p1_Ji32,
-    g013: -alpha*dist_f0z + e25*p1_Ji13 + e26*p1_Ji23 + e27*p1_Ji33,
-    gr111: e10*p1_Ji31 + e35 + e8*p1_Ji11 + e9*p1_Ji21,
-    gr112: e0*p1_Ji11 + e1*p1_Ji21 + e2*p1_Ji31,
-    gr121: e10*p1_Ji32 - e19*e35 + e8*p1_Ji12 + e9*p1_Ji22,
-    gr122: e0*p1_Ji12 + e1*p1_Ji22 + e2*p1_Ji32,
-    gr131: e10*p1_Ji33 + e8*p1_Ji13 + e9*p1_Ji23,
-    gr132: I0*alpha + e0*p1_Ji13 + e1*p1_Ji23 + e2*p1_Ji33,
-    g021: -dist_f0x*e36 - e32*p2_Ji11 - e33*p2_Ji21 - e34*p2_Ji31,
-    g022: -e18*e36 + e32*p2_Ji12 + e33*p2_Ji22 + e34*p2_Ji32,
-    g023: -dist_f0z*e36 - e32*p2_Ji13 - e33*p2_Ji23 - e34*p2_Ji33,
-    gr211: -e11*p2_Ji11 - e12*p2_Ji21 - e13*p2_Ji31 + e36*m0,
-    gr212: -e3*p2_Ji11 - e4*p2_Ji21 - e5*p2_Ji31,
-    gr221: e11*p2_Ji12 + e12*p2_Ji22 + e13*p2_Ji32 - e19*e36*m0,
-    gr222: e3*p2_Ji12 + e4*p2_Ji22 + e5*p2_Ji32,
-    gr231: -e11*p2_Ji13 - e12*p2_Ji23 - e13*p2_Ji33,
-    gr232: I0*e36 - e3*p2_Ji13 - e4*p2_Ji23 - e5*p2_Ji33,
-  };
+  if (out === undefined) out = {};
+  out.Hi11 = e15*e6;
+  out.Hi12 = -e15*e7;
+  out.Hi22 = e14*e15;
+  out.r01 = -dist_f0x + e18*e19 + e25*v_V111 + e26*v_V121 + e27*v_V131 + e32*v_V211 + e33*v_V221 + e34*v_V231;
+  out.r02 = -dist_f0z + e25*v_V112 + e26*v_V122 + e27*v_V132 + e32*v_V212 + e33*v_V222 + e34*v_V232;
+  out.g011 = -alpha*dist_f0x + e25*p1_Ji11 + e26*p1_Ji21 + e27*p1_Ji31;
+  out.g012 = -alpha*e18 + e25*p1_Ji12 + e26*p1_Ji22 + e27*p1_Ji32;
+  out.g013 = -alpha*dist_f0z + e25*p1_Ji13 + e26*p1_Ji23 + e27*p1_Ji33;
+  out.gr111 = e10*p1_Ji31 + e35 + e8*p1_Ji11 + e9*p1_Ji21;
+  out.gr112 = e0*p1_Ji11 + e1*p1_Ji21 + e2*p1_Ji31;
+  out.gr121 = e10*p1_Ji32 - e19*e35 + e8*p1_Ji12 + e9*p1_Ji22;
+  out.gr122 = e0*p1_Ji12 + e1*p1_Ji22 + e2*p1_Ji32;
+  out.gr131 = e10*p1_Ji33 + e8*p1_Ji13 + e9*p1_Ji23;
+  out.gr132 = I0*alpha + e0*p1_Ji13 + e1*p1_Ji23 + e2*p1_Ji33;
+  out.g021 = -dist_f0x*e36 - e32*p2_Ji11 - e33*p2_Ji21 - e34*p2_Ji31;
+  out.g022 = -e18*e36 + e32*p2_Ji12 + e33*p2_Ji22 + e34*p2_Ji32;
+  out.g023 = -dist_f0z*e36 - e32*p2_Ji13 - e33*p2_Ji23 - e34*p2_Ji33;
+  out.gr211 = -e11*p2_Ji11 - e12*p2_Ji21 - e13*p2_Ji31 + e36*m0;
+  out.gr212 = -e3*p2_Ji11 - e4*p2_Ji21 - e5*p2_Ji31;
+  out.gr221 = e11*p2_Ji12 + e12*p2_Ji22 + e13*p2_Ji32 - e19*e36*m0;
+  out.gr222 = e3*p2_Ji12 + e4*p2_Ji22 + e5*p2_Ji32;
+  out.gr231 = -e11*p2_Ji13 - e12*p2_Ji23 - e13*p2_Ji33;
+  out.gr232 = I0*e36 - e3*p2_Ji13 - e4*p2_Ji23 - e5*p2_Ji33;
+  return out;
 }
 
-/** r_p'' and the force f = [f_int; f_n] of (10), (12) under the joint torque tau. (103 operations) */
-export function manifold_response_terms(y, alpha, d3, tau1, tau2, tau3, tau4, tau5, tau6, p1, p2, v, d) {
+/** r_p'' and the force f = [f_int; f_n] of (10), (12) under the joint torque tau. Into out when given (a record of this function), else into a new record. (103 operations) */
+export function manifold_response_terms(y, alpha, d3, tau1, tau2, tau3, tau4, tau5, tau6, p1, p2, v, d, out) {
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -408,14 +408,14 @@ export function manifold_response_terms(y, alpha, d3, tau1, tau2, tau3, tau4, ta
   const e4 = 1 - alpha;
   const e5 = d_g022 - d_gr221*e2 - d_gr222*e3 + p2_Ji12*tau4 + p2_Ji22*tau5 + p2_Ji32*tau6;
   const e6 = d_g012 - d_gr121*e2 - d_gr122*e3 + p1_Ji12*tau1 + p1_Ji22*tau2 + p1_Ji32*tau3;
-  return {
-    xdd: e2,
-    thdd: e3,
-    fx: -alpha*(d_g021 - d_gr211*e2 - d_gr212*e3 - p2_Ji11*tau4 - p2_Ji21*tau5 - p2_Ji31*tau6) + e4*(d_g011 - d_gr111*e2 - d_gr112*e3 + p1_Ji11*tau1 + p1_Ji21*tau2 + p1_Ji31*tau3),
-    fy: -alpha*e5 + e4*e6,
-    mz: -alpha*(d_g023 - d_gr231*e2 - d_gr232*e3 - p2_Ji13*tau4 - p2_Ji23*tau5 - p2_Ji33*tau6) + e4*(d_g013 - d_gr131*e2 - d_gr132*e3 + p1_Ji13*tau1 + p1_Ji23*tau2 + p1_Ji33*tau3),
-    fn: d3*(e5 + e6)/y,
-  };
+  if (out === undefined) out = {};
+  out.xdd = e2;
+  out.thdd = e3;
+  out.fx = -alpha*(d_g021 - d_gr211*e2 - d_gr212*e3 - p2_Ji11*tau4 - p2_Ji21*tau5 - p2_Ji31*tau6) + e4*(d_g011 - d_gr111*e2 - d_gr112*e3 + p1_Ji11*tau1 + p1_Ji21*tau2 + p1_Ji31*tau3);
+  out.fy = -alpha*e5 + e4*e6;
+  out.mz = -alpha*(d_g023 - d_gr231*e2 - d_gr232*e3 - p2_Ji13*tau4 - p2_Ji23*tau5 - p2_Ji33*tau6) + e4*(d_g013 - d_gr131*e2 - d_gr132*e3 + p1_Ji13*tau1 + p1_Ji23*tau2 + p1_Ji33*tau3);
+  out.fn = d3*(e5 + e6)/y;
+  return out;
 }
 
 /** J_q, J_q^{-1}, Jdot_q (17) and A_i, Adot_i (5) on the manifold, into the given arrays. (171 operations) */
@@ -629,8 +629,8 @@ export function joint_kinematics_into(Jq, Jq_inv, Jqd, A, Ad, x, y, xd, yd, alph
   Ad[17] = 0;
 }
 
-/** One arm's regressor Y_i (6), M_i a + C_i(q, qd) v + G_i = Y_i beta_i, from trig atoms. (61 operations) */
-export function arm_regressor_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3, g, a1, a2, a3, v1, v2, v3) {
+/** One arm's regressor Y_i (6), M_i a + C_i(q, qd) v + G_i = Y_i beta_i, from trig atoms. Into out when given (a record of this function), else into a new record. (61 operations) */
+export function arm_regressor_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3, g, a1, a2, a3, v1, v2, v3, out) {
   const e0 = c12*g;
   const e1 = 2*a1;
   const e2 = a2 + e1;
@@ -647,42 +647,42 @@ export function arm_regressor_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3
   const e13 = a1 + a2;
   const e14 = qd1*v1;
   const e15 = a1*e6 + e14*e8;
-  return {
-    Y11: a1,
-    Y12: a2,
-    Y13: a3,
-    Y14: c1*g,
-    Y15: e0 + e2*e3 - e4*e5,
-    Y16: e12 + e6*(a3 + e2) - e8*(e4 + e7),
-    Y21: 0,
-    Y22: e13,
-    Y23: a3,
-    Y24: 0,
-    Y25: a1*e3 + e0 + e14*e5,
-    Y26: e12 + e15,
-    Y31: 0,
-    Y32: 0,
-    Y33: a3 + e13,
-    Y34: 0,
-    Y35: 0,
-    Y36: e10*e13 + e11*(qd1 + qd2)*(v1 + v2) + e15 + e9,
-  };
+  if (out === undefined) out = {};
+  out.Y11 = a1;
+  out.Y12 = a2;
+  out.Y13 = a3;
+  out.Y14 = c1*g;
+  out.Y15 = e0 + e2*e3 - e4*e5;
+  out.Y16 = e12 + e6*(a3 + e2) - e8*(e4 + e7);
+  out.Y21 = 0;
+  out.Y22 = e13;
+  out.Y23 = a3;
+  out.Y24 = 0;
+  out.Y25 = a1*e3 + e0 + e14*e5;
+  out.Y26 = e12 + e15;
+  out.Y31 = 0;
+  out.Y32 = 0;
+  out.Y33 = a3 + e13;
+  out.Y34 = 0;
+  out.Y35 = 0;
+  out.Y36 = e10*e13 + e11*(qd1 + qd2)*(v1 + v2) + e15 + e9;
+  return out;
 }
 
-/** One arm's elbow, wrist and hand [x, y] in its own frame from its joint angles (drawing). (18 operations) */
-export function arm_points_terms(q1, q2, q3, L1, L2, L3) {
+/** One arm's elbow, wrist and hand [x, y] in its own frame from its joint angles (drawing). Into out when given (a record of this function), else into a new record. (18 operations) */
+export function arm_points_terms(q1, q2, q3, L1, L2, L3, out) {
   const e0 = L1*Math.cos(q1);
   const e1 = L1*Math.sin(q1);
   const e2 = q1 + q2;
   const e3 = L2*Math.cos(e2) + e0;
   const e4 = L2*Math.sin(e2) + e1;
   const e5 = e2 + q3;
-  return {
-    elbow_x: e0,
-    elbow_y: e1,
-    wrist_x: e3,
-    wrist_y: e4,
-    hand_x: L3*Math.cos(e5) + e3,
-    hand_y: L3*Math.sin(e5) + e4,
-  };
+  if (out === undefined) out = {};
+  out.elbow_x = e0;
+  out.elbow_y = e1;
+  out.wrist_x = e3;
+  out.wrist_y = e4;
+  out.hand_x = L3*Math.cos(e5) + e3;
+  out.hand_y = L3*Math.sin(e5) + e4;
+  return out;
 }

@@ -46,8 +46,8 @@ export const ROW_LAYOUT = [
   ["constraint_residual", 17, 1],
 ];
 
-/** The tip p, J, J^{-1}, Phi (14), D (13), r, J_q and J_q^{-1} (17) from the trig atoms. (51 operations) */
-export function wall_kinematics_terms(c1, s1, c12, s12, s2, l1, l2, wx, wy, nx, ny, tx, ty) {
+/** The tip p, J, J^{-1}, Phi (14), D (13), r, J_q and J_q^{-1} (17) from the trig atoms. Into out when given (a record of this function), else into a new record. (51 operations) */
+export function wall_kinematics_terms(c1, s1, c12, s12, s2, l1, l2, wx, wy, nx, ny, tx, ty, out) {
   const e0 = c12*l2;
   const e1 = c1*l1 + e0;
   const e2 = l2*s12;
@@ -63,35 +63,35 @@ export function wall_kinematics_terms(c1, s1, c12, s12, s2, l1, l2, wx, wy, nx, 
   const e12 = e10*nx + e11*ny;
   const e13 = e1*ny - e3*nx;
   const e14 = e0*ny - e2*nx;
-  return {
-    px: e1,
-    py: e3,
-    J11: -e3,
-    J12: -e2,
-    J21: e1,
-    J22: e0,
-    Ji11: e5,
-    Ji12: e6,
-    Ji21: -e8,
-    Ji22: -e9,
-    Phi: e12,
-    D1: e13,
-    D2: e14,
-    rf: e12,
-    rp: e10*tx + e11*ty,
-    Jq11: e13,
-    Jq12: e14,
-    Jq21: e1*ty - e3*tx,
-    Jq22: e0*ty - e2*tx,
-    Jqi11: e5*nx + e6*ny,
-    Jqi12: e5*tx + e6*ty,
-    Jqi21: -e8*nx - e9*ny,
-    Jqi22: -e8*tx - e9*ty,
-  };
+  if (out === undefined) out = {};
+  out.px = e1;
+  out.py = e3;
+  out.J11 = -e3;
+  out.J12 = -e2;
+  out.J21 = e1;
+  out.J22 = e0;
+  out.Ji11 = e5;
+  out.Ji12 = e6;
+  out.Ji21 = -e8;
+  out.Ji22 = -e9;
+  out.Phi = e12;
+  out.D1 = e13;
+  out.D2 = e14;
+  out.rf = e12;
+  out.rp = e10*tx + e11*ty;
+  out.Jq11 = e13;
+  out.Jq12 = e14;
+  out.Jq21 = e1*ty - e3*tx;
+  out.Jq22 = e0*ty - e2*tx;
+  out.Jqi11 = e5*nx + e6*ny;
+  out.Jqi12 = e5*tx + e6*ty;
+  out.Jqi21 = -e8*nx - e9*ny;
+  out.Jqi22 = -e8*tx - e9*ty;
+  return out;
 }
 
-/** J' along q', J' q', the drift n^T J' q' and J_q' = W^T J' from the trig atoms. (59 operations) */
-export function wall_rate_terms(c1, s1, c12, s12, qd1, qd2, l1, l2, nx, ny, tx, ty) {
+/** J' along q', J' q', the drift n^T J' q' and J_q' = W^T J' from the trig atoms. Into out when given (a record of this function), else into a new record. (59 operations) */
+export function wall_rate_terms(c1, s1, c12, s12, qd1, qd2, l1, l2, nx, ny, tx, ty, out) {
   const e0 = l1*qd1;
   const e1 = c12*l2;
   const e2 = e1*qd1;
@@ -108,41 +108,41 @@ export function wall_rate_terms(c1, s1, c12, s12, qd1, qd2, l1, l2, nx, ny, tx, 
   const e13 = 2*qd2;
   const e14 = -c1*e11 - e1*e10 - e1*e12 - e13*e2;
   const e15 = -e10*e6 - e11*s1 - e12*e6 - e13*e7;
-  return {
-    Jd11: -e3,
-    Jd12: -e5,
-    Jd21: -e8,
-    Jd22: -e9,
-    Jdqd1: e14,
-    Jdqd2: e15,
-    drift: e14*nx + e15*ny,
-    Jqd11: -e3*nx - e8*ny,
-    Jqd12: -e5*nx - e9*ny,
-    Jqd21: -e3*tx - e8*ty,
-    Jqd22: -e5*tx - e9*ty,
-  };
+  if (out === undefined) out = {};
+  out.Jd11 = -e3;
+  out.Jd12 = -e5;
+  out.Jd21 = -e8;
+  out.Jd22 = -e9;
+  out.Jdqd1 = e14;
+  out.Jdqd2 = e15;
+  out.drift = e14*nx + e15*ny;
+  out.Jqd11 = -e3*nx - e8*ny;
+  out.Jqd12 = -e5*nx - e9*ny;
+  out.Jqd21 = -e3*tx - e8*ty;
+  out.Jqd22 = -e5*tx - e9*ty;
+  return out;
 }
 
-/** M, C (Christoffel form) and G of (12) in beta from the trig atoms and q'. (17 operations) */
-export function wall_dynamics_terms(c1, c12, c2, s2, qd1, qd2, b1, b2, b3, b4, b5, g) {
+/** M, C (Christoffel form) and G of (12) in beta from the trig atoms and q'. Into out when given (a record of this function), else into a new record. (17 operations) */
+export function wall_dynamics_terms(c1, c12, c2, s2, qd1, qd2, b1, b2, b3, b4, b5, g, out) {
   const e0 = b3*c2;
   const e1 = b3*s2;
   const e2 = b5*c12;
-  return {
-    M11: b1 + b2 + 2*e0,
-    M12: b2 + e0,
-    M22: b2,
-    C11: -e1*qd2,
-    C12: -e1*(qd1 + qd2),
-    C21: e1*qd1,
-    C22: 0,
-    G1: g*(b4*c1 + e2),
-    G2: e2*g,
-  };
+  if (out === undefined) out = {};
+  out.M11 = b1 + b2 + 2*e0;
+  out.M12 = b2 + e0;
+  out.M22 = b2;
+  out.C11 = -e1*qd2;
+  out.C12 = -e1*(qd1 + qd2);
+  out.C21 = e1*qd1;
+  out.C22 = 0;
+  out.G1 = g*(b4*c1 + e2);
+  out.G2 = e2*g;
+  return out;
 }
 
-/** H, C_r and G_r of the reduced model (19) in the wall coordinates. (70 operations) */
-export function wall_reduced_terms(k, r, d) {
+/** H, C_r and G_r of the reduced model (19) in the wall coordinates. Into out when given (a record of this function), else into a new record. (70 operations) */
+export function wall_reduced_terms(k, r, d, out) {
   const k_Jqi11 = k.Jqi11;
   const k_Jqi12 = k.Jqi12;
   const k_Jqi21 = k.Jqi21;
@@ -172,36 +172,36 @@ export function wall_reduced_terms(k, r, d) {
   const e9 = e7*k_Jqi11 + e8*k_Jqi21;
   const e10 = e4*k_Jqi12 + e5*k_Jqi22;
   const e11 = e7*k_Jqi12 + e8*k_Jqi22;
-  return {
-    H11: e0*k_Jqi11 + e1*k_Jqi21,
-    H12: e0*k_Jqi12 + e1*k_Jqi22,
-    H21: e2*k_Jqi11 + e3*k_Jqi21,
-    H22: e2*k_Jqi12 + e3*k_Jqi22,
-    Cr11: e6*k_Jqi11 + e9*k_Jqi21,
-    Cr12: e6*k_Jqi12 + e9*k_Jqi22,
-    Cr21: e10*k_Jqi11 + e11*k_Jqi21,
-    Cr22: e10*k_Jqi12 + e11*k_Jqi22,
-    Gr1: d_G1*k_Jqi11 + d_G2*k_Jqi21,
-    Gr2: d_G1*k_Jqi12 + d_G2*k_Jqi22,
-  };
+  if (out === undefined) out = {};
+  out.H11 = e0*k_Jqi11 + e1*k_Jqi21;
+  out.H12 = e0*k_Jqi12 + e1*k_Jqi22;
+  out.H21 = e2*k_Jqi11 + e3*k_Jqi21;
+  out.H22 = e2*k_Jqi12 + e3*k_Jqi22;
+  out.Cr11 = e6*k_Jqi11 + e9*k_Jqi21;
+  out.Cr12 = e6*k_Jqi12 + e9*k_Jqi22;
+  out.Cr21 = e10*k_Jqi11 + e11*k_Jqi21;
+  out.Cr22 = e10*k_Jqi12 + e11*k_Jqi22;
+  out.Gr1 = d_G1*k_Jqi11 + d_G2*k_Jqi21;
+  out.Gr2 = d_G1*k_Jqi12 + d_G2*k_Jqi22;
+  return out;
 }
 
-/** The regressor Y (2 x 5), Y beta = M a + C(q, q') v + G (15), from the trig atoms. (18 operations) */
-export function wall_regressor_terms(c1, c12, c2, s2, qd1, qd2, a1, a2, v1, v2, g) {
+/** The regressor Y (2 x 5), Y beta = M a + C(q, q') v + G (15), from the trig atoms. Into out when given (a record of this function), else into a new record. (18 operations) */
+export function wall_regressor_terms(c1, c12, c2, s2, qd1, qd2, a1, a2, v1, v2, g, out) {
   const e0 = a1 + a2;
   const e1 = s2*v2;
   const e2 = s2*v1;
   const e3 = c12*g;
-  return {
-    Y11: a1,
-    Y12: e0,
-    Y13: 2*a1*c2 + a2*c2 - e1*qd1 - e1*qd2 - e2*qd2,
-    Y14: c1*g,
-    Y15: e3,
-    Y21: 0,
-    Y22: e0,
-    Y23: a1*c2 + e2*qd1,
-    Y24: 0,
-    Y25: e3,
-  };
+  if (out === undefined) out = {};
+  out.Y11 = a1;
+  out.Y12 = e0;
+  out.Y13 = 2*a1*c2 + a2*c2 - e1*qd1 - e1*qd2 - e2*qd2;
+  out.Y14 = c1*g;
+  out.Y15 = e3;
+  out.Y21 = 0;
+  out.Y22 = e0;
+  out.Y23 = a1*c2 + e2*qd1;
+  out.Y24 = 0;
+  out.Y25 = e3;
+  return out;
 }
