@@ -17,8 +17,8 @@
 //
 // simulate(input) takes what dualarm.views.browser_kernel.kernel_input writes and returns
 // {out, rows, status, width}: the rows t_k = k Ts laid out as ROW_LAYOUT, the rows written and a
-// stop code. No dependency; nothing is allocated inside a control period but the small records
-// of the generated terms.
+// stop code. No dependency; nothing is allocated inside a control period: every record of the
+// generated terms is made once per run and written into again (their `out` argument).
 
 import * as G from "./model.mjs";
 import { DIST_ARM1_PHASE, DIST_ARM2_PHASE, DIST_ARM_AMPLITUDE, DIST_OBJECT_AMPLITUDE,
@@ -38,21 +38,26 @@ export {
 
 const W = ROW_WIDTH;
 const COL = Object.fromEntries(ROW_LAYOUT.map(([name, start]) => [name, start]));
+const COL_T = COL.t, COL_Q = COL.q, COL_QD = COL.qd, COL_S = COL.s, COL_TAU = COL.tau;
+const COL_P = COL.p, COL_P_DES = COL.p_des, COL_F = COL.f, COL_F_DES = COL.f_des;
+const COL_INT_EF = COL.int_ef, COL_RESIDUAL = COL.constraint_residual;
 
 /** The plant's parameters as scalars (ChainParams of dualarm.model.manifold_plant). */
 function chainParams(inp) {
   const L = inp.lengths, b = inp.beta, g = inp.geom;
   return {
     L11: L[0], L12: L[1], L13: L[2], L21: L[3], L22: L[4], L23: L[5], m0: b[0], I0: b[1],
-    b1: b.slice(2, 8), b2: b.slice(8, 14), d1: g[GEOM_D1], d2: g[GEOM_D2],
+    b1: Float64Array.from(b.slice(2, 8)), b2: Float64Array.from(b.slice(8, 14)),
+    d1: g[GEOM_D1], d2: g[GEOM_D2],
     d3: g[GEOM_D3], alpha: g[GEOM_ALPHA], g: g[GEOM_G], elbow1: inp.elbow[0],
     elbow2: inp.elbow[1],
   };
 }
 
-/** One arm's trig atoms by the closed-form inverse kinematics (manifold_plant.arm_atoms):
- * [atoms, status], status 0, 1 (out of reach) or 2 (stretched or folded). */
-function armAtoms(xe, ye, ce, se, L1, L2, L3, elbow) {
+/** One arm's trig atoms by the closed-form inverse kinematics (manifold_plant.arm_atoms), into
+ * the record a (of atomsRecord); returns the status 0, 1 (out of reach) or 2 (stretched or
+ * folded). */
+function armAtoms(a, xe, ye, ce, se, L1, L2, L3, elbow) {
   const wx = xe - L3 * ce;
   const wy = ye - L3 * se;
   let c2 = (wx * wx + wy * wy - L1 * L1 - L2 * L2) / (2.0 * L1 * L2);
@@ -74,31 +79,59 @@ function armAtoms(xe, ye, ce, se, L1, L2, L3, elbow) {
   const s12 = s1 * c2 + c1 * s2;
   const c3 = ce * c12 + se * s12;
   const s3 = se * c12 - ce * s12;
-  const c23 = c2 * c3 - s2 * s3;
-  const s23 = s2 * c3 + c2 * s3;
-  return [{ c1, s1, c12, s12, c123: ce, s123: se, c2, s2, c3, s3, c23, s23, wx, wy, k1, k2 },
-    status];
+  a.c1 = c1; a.s1 = s1; a.c12 = c12; a.s12 = s12; a.c123 = ce; a.s123 = se; a.c2 = c2;
+  a.s2 = s2; a.c3 = c3; a.s3 = s3; a.c23 = c2 * c3 - s2 * s3; a.s23 = s2 * c3 + c2 * s3;
+  a.wx = wx; a.wy = wy; a.k1 = k1; a.k2 = k2;
+  return status;
 }
 
-const HARMLESS = { c1: 1, s1: 0, c12: 1, s12: 0, c123: 1, s123: 0, c2: 0, s2: 1, c3: 1, s3: 0,
-  c23: 0, s23: 1, wx: 1, wy: 0, k1: 1, k2: 1 };
+/** An arm's trig atoms at a pose where every generated term is finite (for a state off the
+ * manifold, whose terms are not used). */
+function harmlessAtoms(a) {
+  a.c1 = 1.0; a.s1 = 0.0; a.c12 = 1.0; a.s12 = 0.0; a.c123 = 1.0; a.s123 = 0.0; a.c2 = 0.0;
+  a.s2 = 1.0; a.c3 = 1.0; a.s3 = 0.0; a.c23 = 0.0; a.s23 = 1.0; a.wx = 1.0; a.wy = 0.0;
+  a.k1 = 1.0; a.k2 = 1.0;
+}
+
+/** A record of an arm's trig atoms (armAtoms writes it). */
+function atomsRecord() {
+  const a = { c1: 0.0, s1: 0.0, c12: 0.0, s12: 0.0, c123: 0.0, s123: 0.0, c2: 0.0, s2: 0.0,
+    c3: 0.0, s3: 0.0, c23: 0.0, s23: 0.0, wx: 0.0, wy: 0.0, k1: 0.0, k2: 0.0 };
+  harmlessAtoms(a);
+  return a;
+}
 
 // The generated kernels called with an arm's trig atoms, argument by argument (a spread of an
-// array would allocate it).
-const position = (a, L1, L2, L3, b, g) => G.arm_position_terms(a.c1, a.s1, a.c12, a.s12, a.c123,
-  a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, b[0], b[1], b[2], b[3], b[4], b[5], g);
-const rates = (a, L1, L2, L3, b, g, w1, w2, w3) => G.arm_rate_terms(a.c1, a.s1, a.c12, a.s12,
+// array would allocate it), each into its record o.
+const position = (o, a, L1, L2, L3, b, g) => G.arm_position_terms(a.c1, a.s1, a.c12, a.s12,
   a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, b[0], b[1], b[2], b[3], b[4],
-  b[5], g, w1, w2, w3);
-const jacobianRate = (a, L1, L2, L3, w1, w2, w3) => G.arm_jacobian_rate_terms(a.c1, a.s1, a.c12,
-  a.s12, a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, w1, w2, w3);
-const regressor = (a, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3) =>
+  b[5], g, o);
+const rates = (o, a, L1, L2, L3, b, g, w1, w2, w3) => G.arm_rate_terms(a.c1, a.s1, a.c12, a.s12,
+  a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, b[0], b[1], b[2], b[3], b[4],
+  b[5], g, w1, w2, w3, o);
+const jacobianRate = (o, a, L1, L2, L3, w1, w2, w3) => G.arm_jacobian_rate_terms(a.c1, a.s1,
+  a.c12, a.s12, a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, w1, w2, w3, o);
+const regressor = (o, a, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3) =>
   G.arm_regressor_terms(a.c1, a.s1, a.c12, a.s12, a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23,
-    a.s23, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3);
+    a.s23, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3, o);
 
-/** The plant at the manifold state (x, theta, xd, thd) up to the torque
- * (manifold_plant.manifold_terms): [terms, manifold status]. */
-function manifoldTerms(x, theta, xd, thd, dist, cp) {
+/** The records of the plant's terms at a manifold state (manifoldTerms writes them). */
+function manifoldRecord(cp) {
+  const a1 = atomsRecord(), a2 = atomsRecord(), g = cp.g;
+  const p1 = position(undefined, a1, cp.L11, cp.L12, cp.L13, cp.b1, g);
+  const p2 = position(undefined, a2, cp.L21, cp.L22, cp.L23, cp.b2, g);
+  const v = G.manifold_velocity_terms(0.0, 1.0, 0.0, 0.0, p1, p2);
+  const r1 = rates(undefined, a1, cp.L11, cp.L12, cp.L13, cp.b1, g, 0.0, 0.0, 0.0);
+  const r2 = rates(undefined, a2, cp.L21, cp.L22, cp.L23, cp.b2, g, 0.0, 0.0, 0.0);
+  const dist = disturbanceRecord();
+  const d = G.manifold_dynamics_terms(0.0, 1.0, 0.0, 0.0, cp.m0, cp.I0, g, cp.alpha, p1, p2, r1,
+    r2, v, dist);
+  return { x: 0.0, theta: 0.0, xd: 0.0, thd: 0.0, y: 1.0, a1, a2, p1, p2, v, r1, r2, d, dist };
+}
+
+/** The plant at the manifold state (x, theta, xd, thd) up to the torque, with the disturbances
+ * at time t (manifold_plant.manifold_terms), into m (of manifoldRecord): the manifold status. */
+function manifoldTerms(m, x, theta, xd, thd, t, dc, cp) {
   const d3 = cp.d3;
   let status = MANIFOLD_OK;
   let y = 1.0;
@@ -109,60 +142,71 @@ function manifoldTerms(x, theta, xd, thd, dist, cp) {
   }
   const ce = Math.cos(theta);
   const se = Math.sin(theta);
-  let [a1, st1] = armAtoms(x + cp.d1, y, ce, se, cp.L11, cp.L12, cp.L13, cp.elbow1);
-  let [a2, st2] = armAtoms(cp.d2 - x, y, ce, -se, cp.L21, cp.L22, cp.L23, cp.elbow2);
+  const { a1, a2, p1, p2, v, r1, r2, d, dist } = m;
+  const st1 = armAtoms(a1, x + cp.d1, y, ce, se, cp.L11, cp.L12, cp.L13, cp.elbow1);
+  const st2 = armAtoms(a2, cp.d2 - x, y, ce, -se, cp.L21, cp.L22, cp.L23, cp.elbow2);
   if (status === MANIFOLD_OK) {
     if (st1 === 1) status = MANIFOLD_ROBOT1_OUT_OF_REACH;
     else if (st2 === 1) status = MANIFOLD_ROBOT2_OUT_OF_REACH;
     else if (st1 === 2 || st2 === 2) status = MANIFOLD_SINGULAR;
   }
   if (status !== MANIFOLD_OK) {
-    a1 = HARMLESS;
-    a2 = HARMLESS;
+    harmlessAtoms(a1);
+    harmlessAtoms(a2);
   }
   const g = cp.g;
-  const p1 = position(a1, cp.L11, cp.L12, cp.L13, cp.b1, g);
-  const p2 = position(a2, cp.L21, cp.L22, cp.L23, cp.b2, g);
-  const v = G.manifold_velocity_terms(x, y, xd, thd, p1, p2);
-  const r1 = rates(a1, cp.L11, cp.L12, cp.L13, cp.b1, g, v.qd11, v.qd12, v.qd13);
-  const r2 = rates(a2, cp.L21, cp.L22, cp.L23, cp.b2, g, v.qd21, v.qd22, v.qd23);
-  const d = G.manifold_dynamics_terms(x, y, xd, v.yd, cp.m0, cp.I0, g, cp.alpha, p1, p2, r1, r2,
-    v, dist);
-  return [{ x, theta, xd, thd, y, a1, a2, p1, p2, v, d }, status];
+  position(p1, a1, cp.L11, cp.L12, cp.L13, cp.b1, g);
+  position(p2, a2, cp.L21, cp.L22, cp.L23, cp.b2, g);
+  G.manifold_velocity_terms(x, y, xd, thd, p1, p2, v);
+  rates(r1, a1, cp.L11, cp.L12, cp.L13, cp.b1, g, v.qd11, v.qd12, v.qd13);
+  rates(r2, a2, cp.L21, cp.L22, cp.L23, cp.b2, g, v.qd21, v.qd22, v.qd23);
+  disturbanceAt(dist, t, dc);
+  G.manifold_dynamics_terms(x, y, xd, v.yd, cp.m0, cp.I0, g, cp.alpha, p1, p2, r1, r2, v, dist,
+    d);
+  m.x = x; m.theta = theta; m.xd = xd; m.thd = thd; m.y = y;
+  return status;
 }
 
-/** r_p'' and f of the plant m under the torque tau (manifold_plant.manifold_response). */
-const response = (m, tau, cp) => G.manifold_response_terms(m.y, cp.alpha, cp.d3, tau[0], tau[1],
-  tau[2], tau[3], tau[4], tau[5], m.p1, m.p2, m.v, m.d);
+/** r_p'' and f of the plant m under the torque tau (manifold_plant.manifold_response), into
+ * the record o (one of this function's). */
+const response = (o, m, tau, cp) => G.manifold_response_terms(m.y, cp.alpha, cp.d3, tau[0],
+  tau[1], tau[2], tau[3], tau[4], tau[5], m.p1, m.p2, m.v, m.d, o);
 
 /** The disturbances of Section IV as coefficients (period.disturbance_coefficients). */
 function disturbanceCoefficients(dist) {
   const a = DIST_ARM_AMPLITUDE, o = DIST_OBJECT_AMPLITUDE;
   const ph = [DIST_ARM1_PHASE, DIST_ARM2_PHASE, DIST_OBJECT_PHASE];
-  const amp = [dist[a], dist[a + 1], dist[a + 2], dist[o], dist[o + 1], dist[o + 2]];
-  const c = ph.map((p) => [0, 1, 2].map((j) => Math.cos(dist[p + j])));
-  const s = ph.map((p) => [0, 1, 2].map((j) => Math.sin(dist[p + j])));
+  const amp = Float64Array.of(dist[a], dist[a + 1], dist[a + 2], dist[o], dist[o + 1],
+    dist[o + 2]);
+  // the cosine and the sine of each phase, in the order arm 1, arm 2, object
+  const c = Float64Array.from(ph.flatMap((p) => [0, 1, 2].map((j) => Math.cos(dist[p + j]))));
+  const s = Float64Array.from(ph.flatMap((p) => [0, 1, 2].map((j) => Math.sin(dist[p + j]))));
   return { omega: dist[DIST_OMEGA], amp, c, s };
 }
 
-/** f~_1, f~_2, f~_0 at time t (period.disturbance_at). */
-function disturbanceAt(t, dc) {
+/** A record of the disturbances (disturbanceAt writes it). */
+const disturbanceRecord = () => ({ f1x: 0.0, f1y: 0.0, f1z: 0.0, f2x: 0.0, f2y: 0.0, f2z: 0.0,
+  f0x: 0.0, f0y: 0.0, f0z: 0.0 });
+
+/** f~_1, f~_2, f~_0 at time t (period.disturbance_at), into the record o. */
+function disturbanceAt(o, t, dc) {
   const sw = Math.sin(dc.omega * t);
   const cw = Math.cos(dc.omega * t);
-  const [a1, a2, a3, o1, o2, o3] = dc.amp;
-  const [c1, c2, c0] = dc.c;
-  const [s1, s2, s0] = dc.s;
-  return {
-    f1x: a1 * (sw * c1[0] + cw * s1[0]), f1y: a2 * (sw * c1[1] + cw * s1[1]),
-    f1z: a3 * (sw * c1[2] + cw * s1[2]), f2x: a1 * (sw * c2[0] + cw * s2[0]),
-    f2y: a2 * (sw * c2[1] + cw * s2[1]), f2z: a3 * (sw * c2[2] + cw * s2[2]),
-    f0x: o1 * (sw * c0[0] + cw * s0[0]), f0y: o2 * (sw * c0[1] + cw * s0[1]),
-    f0z: o3 * (sw * c0[2] + cw * s0[2]),
-  };
+  const amp = dc.amp, c = dc.c, s = dc.s;
+  o.f1x = amp[0] * (sw * c[0] + cw * s[0]);
+  o.f1y = amp[1] * (sw * c[1] + cw * s[1]);
+  o.f1z = amp[2] * (sw * c[2] + cw * s[2]);
+  o.f2x = amp[0] * (sw * c[3] + cw * s[3]);
+  o.f2y = amp[1] * (sw * c[4] + cw * s[4]);
+  o.f2z = amp[2] * (sw * c[5] + cw * s[5]);
+  o.f0x = amp[3] * (sw * c[6] + cw * s[6]);
+  o.f0y = amp[4] * (sw * c[7] + cw * s[7]);
+  o.f0z = amp[5] * (sw * c[8] + cw * s[8]);
 }
 
-/** x_d, theta_d and their rates, (38) (scenario.desired_motion_terms). */
-function desiredMotion(t, traj, d3) {
+/** x_d, theta_d and their rates, (38) (scenario.desired_motion_terms), into ref's rp, rpDot,
+ * rpDdot. */
+function desiredMotion(ref, t, traj, d3) {
   const a = traj[TRAJ_X_AMP];
   const w = traj[TRAJ_X_OMEGA];
   const x = -a * Math.cos(w * t);
@@ -170,15 +214,20 @@ function desiredMotion(t, traj, d3) {
   const xdd = a * w * w * Math.cos(w * t);
   const u = x / d3, ud = xd / d3, udd = xdd / d3;
   const c = Math.sqrt(1.0 - u * u);
-  return [x, -Math.asin(u), xd, -ud / c, xdd, -udd / c - (u * ud * ud) / (c * c * c)];
+  ref.rp[0] = x;
+  ref.rp[1] = -Math.asin(u);
+  ref.rpDot[0] = xd;
+  ref.rpDot[1] = -ud / c;
+  ref.rpDdot[0] = xdd;
+  ref.rpDdot[1] = -udd / c - (u * ud * ud) / (c * c * c);
 }
 
 /** f_nd(t) of (38). */
 const desiredNormalForce = (t, traj) =>
   traj[TRAJ_FN_MEAN] + traj[TRAJ_FN_AMP] * Math.sin(traj[TRAJ_FN_OMEGA] * t);
 
-function ratesInto(dz, o, t, z, m, tau, cp, traj) {
-  const r = response(m, tau, cp);
+function ratesInto(dz, o, t, z, m, r, tau, cp, traj) {
+  response(r, m, tau, cp);
   dz[o] = z[2];
   dz[o + 1] = z[3];
   dz[o + 2] = r.xdd;
@@ -189,9 +238,9 @@ function ratesInto(dz, o, t, z, m, tau, cp, traj) {
   dz[o + 7] = r.fn - desiredNormalForce(t, traj);
 }
 
-/** RK4 over [t, t + Ts] with tau held; ks[0..7] holds the rate at (t, z) (period._rk4_interval).
- * Returns a manifold status code. */
-function rk4Interval(t, Ts, substeps, z, zs, ks, tau, cp, dc, traj) {
+/** RK4 over [t, t + Ts] with tau held; ks[0..7] holds the rate at (t, z) (period._rk4_interval);
+ * m and r are the records of a stage. Returns a manifold status code. */
+function rk4Interval(t, Ts, substeps, z, zs, ks, m, r, tau, cp, dc, traj) {
   const h = Ts / substeps;
   for (let j = 0; j < substeps; j++) {
     const tj = t + j * h;
@@ -201,8 +250,8 @@ function rk4Interval(t, Ts, substeps, z, zs, ks, tau, cp, dc, traj) {
       const ch = (i === 0 ? 0.0 : i < 3 ? 0.5 : 1.0) * h;
       for (let e = 0; e < 8; e++) zs[e] = i === 0 ? z[e] : z[e] + ch * ks[8 * (i - 1) + e];
       const ts = tj + ch;
-      const [m, st] = manifoldTerms(zs[0], zs[1], zs[2], zs[3], disturbanceAt(ts, dc), cp);
-      if (st === MANIFOLD_OK) ratesInto(ks, 8 * i, ts, zs, m, tau, cp, traj);
+      const st = manifoldTerms(m, zs[0], zs[1], zs[2], zs[3], ts, dc, cp);
+      if (st === MANIFOLD_OK) ratesInto(ks, 8 * i, ts, zs, m, r, tau, cp, traj);
       else for (let e = 0; e < 8; e++) ks[8 * i + e] = 0.0;
       status = Math.max(status, st);
     }
@@ -246,10 +295,11 @@ function armAngles(a, thetae, q, o) {
   q[o + 2] = thetae - q1 - q2;
 }
 
-/** ||Phi(q)|| of (14) from the angles themselves (manifold_plant.constraint_residual). */
-function constraintResidual(q, cp) {
-  const h1 = G.arm_pose_terms(q[0], q[1], q[2], cp.L11, cp.L12, cp.L13);
-  const h2 = G.arm_pose_terms(q[3], q[4], q[5], cp.L21, cp.L22, cp.L23);
+/** ||Phi(q)|| of (14) from the angles themselves (manifold_plant.constraint_residual); h1, h2
+ * are records of arm_pose_terms. */
+function constraintResidual(q, cp, h1, h2) {
+  G.arm_pose_terms(q[0], q[1], q[2], cp.L11, cp.L12, cp.L13, h1);
+  G.arm_pose_terms(q[3], q[4], q[5], cp.L21, cp.L22, cp.L23, h2);
   const p1x = h1.xe - cp.d1, p1y = h1.ye, p1t = h1.thetae;
   const p2x = cp.d2 - h2.xe, p2y = h2.ye, p2t = -h2.thetae;
   const a = cp.alpha;
@@ -263,10 +313,9 @@ function constraintResidual(q, cp) {
 
 /** Y (6, 14) of (15)-(16), flat, at the equivalent motion qdd_eq, qd_eq
  * (closed_chain.chain_regressor_from_grasps with the generated arm regressor). */
-function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd) {
+function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, y1, y2) {
   Y.fill(0.0);
   const v = m.v;
-  const qd = [v.qd11, v.qd12, v.qd13, v.qd21, v.qd22, v.qd23];
   for (let k = 0; k < 2; k++) {
     const w = k === 0 ? cp.alpha : 1.0 - cp.alpha;
     const o = 3 * k;
@@ -284,10 +333,10 @@ function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd) {
       Y[14 * (o + r) + 1] = w * (A[9 * k + 6 + r] * pdd[2]);
     }
     const y = k === 0
-      ? regressor(m.a1, cp.L11, cp.L12, cp.L13, qd[0], qd[1], qd[2], cp.g, qddEq[0], qddEq[1],
-        qddEq[2], qdEq[0], qdEq[1], qdEq[2])
-      : regressor(m.a2, cp.L21, cp.L22, cp.L23, qd[3], qd[4], qd[5], cp.g, qddEq[3], qddEq[4],
-        qddEq[5], qdEq[3], qdEq[4], qdEq[5]);
+      ? regressor(y1, m.a1, cp.L11, cp.L12, cp.L13, v.qd11, v.qd12, v.qd13, cp.g, qddEq[0],
+        qddEq[1], qddEq[2], qdEq[0], qdEq[1], qdEq[2])
+      : regressor(y2, m.a2, cp.L21, cp.L22, cp.L23, v.qd21, v.qd22, v.qd23, cp.g, qddEq[3],
+        qddEq[4], qddEq[5], qdEq[3], qdEq[4], qdEq[5]);
     const b = 14 * o + 2 + 6 * k;  // Y_i's block: rows o .. o + 2, columns 2 + 6 k ..
     Y[b] = y.Y11; Y[b + 1] = y.Y12; Y[b + 2] = y.Y13; Y[b + 3] = y.Y14; Y[b + 4] = y.Y15;
     Y[b + 5] = y.Y16;
@@ -298,11 +347,23 @@ function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd) {
   }
 }
 
-/** The controller's scratch arrays, allocated once per run. */
-function controllerWork() {
+/** The controller's scratch arrays and records, allocated once per run. */
+function controllerWork(m, cp) {
   const f = (n) => new Float64Array(n);
+  const y = (a, L1, L2, L3) => regressor(undefined, a, L1, L2, L3, 0.0, 0.0, 0.0, cp.g, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0);
   return { rdEq: f(6), rddEq: f(6), qdEq: f(6), qddEq: f(6), tmp: f(6), Y: f(84), Yr: f(84),
-    pdd: f(3), dfbar: f(6), T: f(6) };
+    pdd: f(3), dfbar: f(6), T: f(6), y1: y(m.a1, cp.L11, cp.L12, cp.L13),
+    y2: y(m.a2, cp.L21, cp.L22, cp.L23) };
+}
+
+/** The law's gains with every array a Float64Array (one element kind in the loop). */
+function controllerGains(ctrl) {
+  const out = {};
+  for (const [key, value] of Object.entries(ctrl)) {
+    out[key] = Array.isArray(value) ? Float64Array.from(value) : value;
+  }
+  return out;
 }
 
 /** tau (6,) and s (6,) of the law ctrl.code at a sampling instant (controllers.controller_torque):
@@ -334,7 +395,7 @@ function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
   matVec(tmp, Jqd, qdEq);
   for (let i = 0; i < 6; i++) tmp[i] = rddEq[i] - tmp[i];
   matVec(qddEq, Jinv, tmp);
-  chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd);
+  chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, cw.y1, cw.y2);
   for (let i = 0; i < 6; i++) {
     for (let c = 0; c < 14; c++) {
       let acc = 0.0;
@@ -391,7 +452,7 @@ function hybridTorque(tau, meas, ref, kin, ctrl, cp, cw, m) {
   }
   qdEq.fill(0.0);
   qddEq.fill(0.0);
-  chainRegressorInto(Y, m, cp, kin.A, kin.Ad, qddEq, qdEq, pdd);
+  chainRegressorInto(Y, m, cp, kin.A, kin.Ad, qddEq, qdEq, pdd, cw.y1, cw.y2);
   for (let i = 0; i < 6; i++) {
     let acc = 0.0;
     for (let j = 0; j < 6; j++) acc += kin.Jq[6 * j + i] * T[j];
@@ -411,28 +472,28 @@ function matVec(out, Mat, x) {
 
 // ------------------------------------------------------------------------------------ the loop
 
-function writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp) {
+function writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp, h1, h2) {
   const o = W * k;
   const d3 = cp.d3;
-  out[o + COL.t] = t;
+  out[o + COL_T] = t;
   for (let j = 0; j < 6; j++) {
-    out[o + COL.q + j] = q[j];
-    out[o + COL.qd + j] = qd[j];
-    out[o + COL.s + j] = s[j];
-    out[o + COL.tau + j] = tau[j];
+    out[o + COL_Q + j] = q[j];
+    out[o + COL_QD + j] = qd[j];
+    out[o + COL_S + j] = s[j];
+    out[o + COL_TAU + j] = tau[j];
   }
-  out[o + COL.p] = z[0];
-  out[o + COL.p + 1] = Math.sqrt(Math.max(d3 * d3 - z[0] * z[0], 0.0));
-  out[o + COL.p + 2] = z[1];
-  out[o + COL.p_des] = rpD[0];
-  out[o + COL.p_des + 1] = Math.sqrt(d3 * d3 - rpD[0] * rpD[0]);
-  out[o + COL.p_des + 2] = rpD[1];
+  out[o + COL_P] = z[0];
+  out[o + COL_P + 1] = Math.sqrt(Math.max(d3 * d3 - z[0] * z[0], 0.0));
+  out[o + COL_P + 2] = z[1];
+  out[o + COL_P_DES] = rpD[0];
+  out[o + COL_P_DES + 1] = Math.sqrt(d3 * d3 - rpD[0] * rpD[0]);
+  out[o + COL_P_DES + 2] = rpD[1];
   for (let j = 0; j < 4; j++) {
-    out[o + COL.f + j] = fMeas[j];
-    out[o + COL.f_des + j] = fD[j];
-    out[o + COL.int_ef + j] = z[4 + j];
+    out[o + COL_F + j] = fMeas[j];
+    out[o + COL_F_DES + j] = fD[j];
+    out[o + COL_INT_EF + j] = z[4 + j];
   }
-  out[o + COL.constraint_residual] = constraintResidual(q, cp);
+  out[o + COL_RESIDUAL] = constraintResidual(q, cp, h1, h2);
 }
 
 /**
@@ -441,11 +502,12 @@ function writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp) {
  * @returns {{out: Float64Array, rows: number, status: number, width: number}}
  */
 export function simulate(input) {
-  const { Ts, n, substeps, traj } = input;
+  const { Ts, n, substeps } = input;
+  const traj = Float64Array.from(input.traj);
   const forceLimit = input.force_limit;
   const cp = chainParams(input);
   const dc = disturbanceCoefficients(input.dist);
-  const ctrl = input.ctrl;
+  const ctrl = controllerGains(input.ctrl);
   if (![LAW_VSC, LAW_NOMINAL, LAW_EXACT, LAW_HYBRID].includes(ctrl.code)) {
     throw new Error(`the browser kernel has no law with code ${ctrl.code}`);
   }
@@ -460,15 +522,22 @@ export function simulate(input) {
   const kin = { Jq: f64(36), Jinv: f64(36), Jqd: f64(36), A: f64(18), Ad: f64(18) };
   const meas = { q, qd, rp, rpDot, f: fMeas, intEf };
   const ref = { rp: rpD, rpDot: rpDDot, rpDdot: rpDDdot, f: fD };
-  const cw = controllerWork();
+  // the records of the plant at t_k and at an RK4 stage, of its response, of the rows' poses
+  const m = manifoldRecord(cp), mStage = manifoldRecord(cp);
+  const r = response(undefined, m, tau, cp), rStage = response(undefined, m, tau, cp);
+  const j1 = jacobianRate(undefined, m.a1, cp.L11, cp.L12, cp.L13, 0.0, 0.0, 0.0);
+  const j2 = jacobianRate(undefined, m.a2, cp.L21, cp.L22, cp.L23, 0.0, 0.0, 0.0);
+  const h1 = G.arm_pose_terms(0.0, 0.0, 0.0, 1.0, 1.0, 1.0);
+  const h2 = G.arm_pose_terms(0.0, 0.0, 0.0, 1.0, 1.0, 1.0);
+  const cw = controllerWork(m, cp);
   const done = (rows, status) => ({ out, rows, status, width: W });
   let tEnd = 0.0;
   for (let k = 0; k < n; k++) {
     const t = k * Ts;
-    const [m, st] = manifoldTerms(z[0], z[1], z[2], z[3], disturbanceAt(tEnd, dc), cp);
+    const st = manifoldTerms(m, z[0], z[1], z[2], z[3], tEnd, dc, cp);
     if (st !== MANIFOLD_OK) return done(k, manifoldStop(st));
     if (k > 0) {  // the force the sensor reads at t_k: the plant's under the previous torque
-      const r = response(m, tau, cp);
+      response(r, m, tau, cp);
       fMeas[0] = r.fx;
       fMeas[1] = r.fy;
       fMeas[2] = r.mz;
@@ -478,8 +547,8 @@ export function simulate(input) {
       if (big > forceLimit) return done(k, STOP_FORCE_LIMIT);
     }
     const v = m.v;
-    const j1 = jacobianRate(m.a1, cp.L11, cp.L12, cp.L13, v.qd11, v.qd12, v.qd13);
-    const j2 = jacobianRate(m.a2, cp.L21, cp.L22, cp.L23, v.qd21, v.qd22, v.qd23);
+    jacobianRate(j1, m.a1, cp.L11, cp.L12, cp.L13, v.qd11, v.qd12, v.qd13);
+    jacobianRate(j2, m.a2, cp.L21, cp.L22, cp.L23, v.qd21, v.qd22, v.qd23);
     G.joint_kinematics_into(kin.Jq, kin.Jinv, kin.Jqd, kin.A, kin.Ad, m.x, m.y, m.xd, v.yd,
       cp.alpha, cp.d3, m.p1, m.p2, j1, j2);
     if (jqCondition(kin.Jq, kin.Jinv) > JQ_CONDITION_LIMIT) return done(k, STOP_SINGULAR);
@@ -487,17 +556,17 @@ export function simulate(input) {
     armAngles(m.a2, -m.theta, q, 3);
     qd[0] = v.qd11; qd[1] = v.qd12; qd[2] = v.qd13;
     qd[3] = v.qd21; qd[4] = v.qd22; qd[5] = v.qd23;
-    [rpD[0], rpD[1], rpDDot[0], rpDDot[1], rpDDdot[0], rpDDdot[1]] = desiredMotion(t, traj, d3);
+    desiredMotion(ref, t, traj, d3);
     fD[3] = desiredNormalForce(t, traj);
     rp[0] = z[0]; rp[1] = z[1]; rpDot[0] = z[2]; rpDot[1] = z[3];
     for (let i = 0; i < 4; i++) intEf[i] = z[4 + i];
     controllerTorque(tauK, s, meas, ref, kin, ctrl, cp, cw, m);
     tau.set(tauK);
-    writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp);
+    writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp, h1, h2);
     for (let j = 0; j < W; j++) if (!Number.isFinite(out[W * k + j])) return done(k + 1, STOP_NONFINITE);
     if (k === n - 1) return done(n, STOP_COMPLETED);
-    ratesInto(ks, 0, t, z, m, tau, cp, traj);
-    const st2 = rk4Interval(t, Ts, substeps, z, zs, ks, tau, cp, dc, traj);
+    ratesInto(ks, 0, t, z, m, rStage, tau, cp, traj);
+    const st2 = rk4Interval(t, Ts, substeps, z, zs, ks, mStage, rStage, tau, cp, dc, traj);
     if (st2 !== MANIFOLD_OK) return done(k + 1, manifoldStop(st2));
     for (let i = 0; i < 8; i++) if (!Number.isFinite(z[i])) return done(k + 1, STOP_NONFINITE);
     if (Math.abs(z[0]) >= d3) return done(k + 1, STOP_LEFT_CIRCLE);
@@ -519,8 +588,9 @@ export function manifoldConfiguration(x, theta, inp) {
   const q = new Float64Array(6);
   if (!(Math.abs(x) < d3)) return { q, status: MANIFOLD_OFF_CIRCLE };
   const y = Math.sqrt(d3 * d3 - x * x), ce = Math.cos(theta), se = Math.sin(theta);
-  const [a1, st1] = armAtoms(x + g[GEOM_D1], y, ce, se, L[0], L[1], L[2], inp.elbow[0]);
-  const [a2, st2] = armAtoms(g[GEOM_D2] - x, y, ce, -se, L[3], L[4], L[5], inp.elbow[1]);
+  const a1 = atomsRecord(), a2 = atomsRecord();
+  const st1 = armAtoms(a1, x + g[GEOM_D1], y, ce, se, L[0], L[1], L[2], inp.elbow[0]);
+  const st2 = armAtoms(a2, g[GEOM_D2] - x, y, ce, -se, L[3], L[4], L[5], inp.elbow[1]);
   if (st1 === 1) return { q, status: MANIFOLD_ROBOT1_OUT_OF_REACH };
   if (st2 === 1) return { q, status: MANIFOLD_ROBOT2_OUT_OF_REACH };
   armAngles(a1, theta, q, 0);
