@@ -74,7 +74,8 @@ RELEASE = """async ([key, pos]) => {
   const ch = root.dualarmCharts;
   const d = root.dataset;
   return { ms, runMs: Number(d.runMs), waitMs: Number(d.waitMs), curvesMs: Number(d.curvesMs),
-           drawMs: Number(d.drawMs), setMs: Number(d.drawnAt) - t0, samples: Number(d.samples),
+           drawMs: Number(d.drawMs), setMs: Number(d.drawnAt) - t0,
+           paintMs: Number(d.paintedAt) - t0, samples: Number(d.samples),
            ex: ch.board.charts.ex.data[1], t: ch.board.charts.ex.data[0],
            norm: ch.reaching ? ch.reaching.data[1] : null,
            status: root.querySelector('.dualarm-status').textContent,
@@ -149,7 +150,7 @@ def _latency(page) -> dict:
     page.wait_for_function(READY, timeout=120_000)
     runs = [page.evaluate(RELEASE, ["Kp", 15.5 if i % 2 else 15.0]) for i in range(10)][1:]
     assert all(r["samples"] == 8001 and r["disabled"] == 0 for r in runs)
-    keys = ("ms", "runMs", "waitMs", "curvesMs", "setMs")
+    keys = ("ms", "runMs", "waitMs", "curvesMs", "setMs", "paintMs")
     out = {k: statistics.median(r[k] for r in runs) for k in keys}
     out["min"], out["max"] = min(r["ms"] for r in runs), max(r["ms"] for r in runs)
     return out
@@ -158,7 +159,7 @@ def _latency(page) -> dict:
 def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
     """Chapter 09's explorer at the paper's 8 s run: the median time from a slider's release to
     the frame after the redrawn dashboard, printed with its parts (the worker's run, the answer,
-    the curves, the panels' data set), and held under LATENCY_CEILING_MS in a Chromium that
+    the curves, the panels' data set, their canvases drawn), and held under LATENCY_CEILING_MS in a Chromium that
     draws its canvases on the CPU, as a reader's browser draws them on its GPU; the figure with
     the suite's SwiftShader GL (a GPU emulated in software: slower than the CPU rasteriser) is
     printed beside it."""
@@ -179,5 +180,5 @@ def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
         print(f"\nrelease to redrawn dashboard, 8 s run, {name}: median {m['ms']:.0f} ms (min "
               f"{m['min']:.0f}, max {m['max']:.0f}); worker's run {m['runMs']:.0f} ms, answer at "
               f"{m['waitMs']:.0f} ms, curves {m['curvesMs']:.0f} ms, panels' data set at "
-              f"{m['setMs']:.0f} ms")  # fmt: skip
+              f"{m['setMs']:.0f} ms, drawn at {m['paintMs']:.0f} ms")  # fmt: skip
     assert direct["ms"] < LATENCY_CEILING_MS

@@ -348,6 +348,8 @@ function dualarmBrowserExplorer(root) {
     root.dataset.drawMs = String(performance.now() - t2); // the panels' setData and the status
     root.dataset.samples = String(run.rows);
     root.dataset.tMax = String(built.tMax);
+    // uPlot draws a chart's new data in a microtask queued by setData: this one runs after them
+    queueMicrotask(() => { root.dataset.paintedAt = String(performance.now()); });
   }
   for (const inp of inputs) {
     readout(inp);
