@@ -2,12 +2,12 @@
 
 :func:`worker_script_html` is a ``<script>`` element that defines ``window.dualarmKernels``.
 It holds the ES modules of :mod:`dualarm.views.browser_kernel` (``js/*.mjs``) turned into one
-classic worker script (:func:`worker_source`: each module wrapped in a function that returns
-its exports, its ``import`` lines replaced by reads of the modules before it), which it starts
-from a Blob URL. So the worker needs no file beside the page: it runs from ``file://`` as
-over http, offline. At page load the worker runs each kernel once on a short input (its
-JavaScript engine compiles it then, not on the reader's first release). A second copy of the
-script on the same page does nothing (a global guard).
+classic worker script (:func:`worker_source`: the modules as
+:func:`dualarm.views.browser_page.inline_modules` writes them, into ``self.dualarmModules``),
+which it starts from a Blob URL. So the worker needs no file beside the page: it runs from
+``file://`` as over http, offline. At page load the worker runs each kernel once on a short
+input (its JavaScript engine compiles it then, not on the reader's first release). A second
+copy of the script on the same page does nothing (a global guard).
 
 In the page::
 
@@ -29,7 +29,6 @@ function that runs it, and a short input for the warm-up.
 from __future__ import annotations
 
 import json
-import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import NamedTuple
@@ -44,6 +43,7 @@ from dualarm.views.browser_kernel import (
     sliding1d_input,
     wall_input,
 )
+from dualarm.views.browser_page import inline_modules
 
 __all__ = ["WorkerKernel", "WORKER_KERNELS", "worker_source", "worker_script_html"]
 
@@ -92,83 +92,6 @@ WORKER_KERNELS: dict[str, WorkerKernel] = {
     "wall": WorkerKernel((WALL_MODEL_MODULE, WALL_MODULE), "simulateWall", _wall_warm),
 }
 
-_NAMES = r"\{([^}]*)\}"
-_FROM = r"""\s*from\s*["']\./([\w.-]+)["'];?"""
-_IMPORT_ALL = re.compile(r"^import\s+\*\s+as\s+(\w+)" + _FROM, re.M)
-_IMPORT_SOME = re.compile(r"^import\s*" + _NAMES + _FROM, re.M)
-_REEXPORT = re.compile(r"^export\s*" + _NAMES + _FROM, re.M)
-_EXPORT_LIST = re.compile(r"^export\s*" + _NAMES + r";?", re.M)
-_EXPORT_DECL = re.compile(r"^export\s+(?:async\s+)?(const|let|var|function\*?|class)\s+(\w+)", re.M)
-_LEFT = re.compile(r"^\s*(import|export)\b", re.M)
-# A line holding only a // comment (the modules hold no multi-line template literal).
-_COMMENT_LINE = re.compile(r"^[ \t]*//.*\n", re.M)
-
-
-def _pairs(names: str) -> list[tuple[str, str]]:
-    """``a, b as c`` -> [("a", "a"), ("b", "c")] (the name in the module, the local name)."""
-    out = []
-    for part in names.split(","):
-        words = part.split()
-        if not words:
-            continue
-        if len(words) == 3 and words[1] == "as":
-            out.append((words[0], words[2]))
-        elif len(words) == 1:
-            out.append((words[0], words[0]))
-        else:
-            raise ValueError(f"cannot read the import/export list {names!r}")
-    return out
-
-
-def _module_function(path: Path, known: set[str]) -> str:
-    """The ES module at ``path`` as an expression that evaluates to its exports (an object),
-    reading the modules it imports from ``__modules``."""
-    src = path.read_text(encoding="utf-8")
-    tail: list[str] = []
-
-    def source(name: str) -> str:
-        if name not in known:
-            raise ValueError(f"{path.name} imports {name}, which is not listed before it")
-        return f"__modules[{json.dumps(name)}]"
-
-    src = _IMPORT_ALL.sub(lambda m: f"const {m[1]} = {source(m[2])};", src)
-    src = _IMPORT_SOME.sub(
-        lambda m: (
-            "const { "
-            + ", ".join(a if a == b else f"{a}: {b}" for a, b in _pairs(m[1]))
-            + f" }} = {source(m[2])};"
-        ),
-        src,
-    )
-
-    def reexport(m) -> str:
-        tail.extend(f"__exports.{b} = {source(m[2])}.{a};" for a, b in _pairs(m[1]))
-        return ""
-
-    src = _REEXPORT.sub(reexport, src)
-
-    def export_list(m) -> str:
-        tail.extend(f"__exports.{b} = {a};" for a, b in _pairs(m[1]))
-        return ""
-
-    src = _EXPORT_LIST.sub(export_list, src)
-
-    def declaration(m) -> str:
-        tail.append(f"__exports.{m[2]} = {m[2]};")
-        return m[0].removeprefix("export").lstrip()
-
-    src = _EXPORT_DECL.sub(declaration, src)
-    left = _LEFT.search(src)
-    if left:
-        line = src[left.start() : src.find("\n", left.start())]
-        raise ValueError(f"{path.name}: a module statement the worker cannot inline: {line!r}")
-    src = _COMMENT_LINE.sub("", src)  # the page's bytes: comment lines say nothing to the worker
-    body = "\n".join([src, *tail])
-    return (
-        f'(function () {{\n"use strict";\nconst __exports = {{}};\n{body}\nreturn __exports;\n}})()'
-    )
-
-
 #: The worker's message loop: a message {kind, input, id} gets {id, result, ms} or {id, error}.
 _WORKER_LOOP = """
 const __kernels = %s;
@@ -200,17 +123,10 @@ def worker_source(kernels: dict[str, WorkerKernel] | None = None) -> str:
         ``export`` form that cannot be inlined (e.g. ``export default``).
     """
     kernels = WORKER_KERNELS if kernels is None else kernels
-    seen: dict[str, Path] = {}
-    parts = ["const __modules = {};"]
-    for kernel in kernels.values():
-        for path in kernel.modules:
-            if path.name in seen:
-                continue
-            expr = _module_function(path, set(seen))
-            parts.append(f"__modules[{json.dumps(path.name)}] = {expr};")
-            seen[path.name] = path
+    paths = list(dict.fromkeys(path for kernel in kernels.values() for path in kernel.modules))
+    parts = [inline_modules(paths, into="self.dualarmModules")]
     table = ", ".join(
-        f"{json.dumps(kind)}: __modules[{json.dumps(k.modules[-1].name)}].{k.function}"
+        f"{json.dumps(kind)}: self.dualarmModules[{json.dumps(k.modules[-1].name)}].{k.function}"
         for kind, k in kernels.items()
     )
     parts.append(_WORKER_LOOP % ("{" + table + "}"))

@@ -94,7 +94,7 @@ def test_worker_source_inlines_the_modules_once():
     src = bw.worker_source()
     for kernel in bw.WORKER_KERNELS.values():
         for path in kernel.modules:
-            assert src.count(f'__modules["{path.name}"] = ') == 1
+            assert src.count(f'M["{path.name}"] = ') == 1
     assert "\nimport " not in src and "\nexport " not in src
     with pytest.raises(ValueError, match="not listed before it"):
         bw.worker_source({"vsc": bw.WorkerKernel((bk.KERNEL_MODULE,), "simulate", dict)})
