@@ -244,17 +244,35 @@ def python_module(name: str) -> str:
     return re.sub(r"\n{4,}", "\n\n\n", text)
 
 
-def _js_kernel(kernel: Kernel) -> list[str]:
+def _free_names(reps, reduced) -> set[str]:
+    free = set()
+    for e in [*(e for _, e in reps), *reduced]:
+        free |= {s.name for s in e.free_symbols}
+    return free
+
+
+def _js_kernel(kernel: Kernel, scalar_record: bool = False) -> list[str]:
+    """The kernel as an ES function; with ``scalar_record`` its scalars are the fields of one
+    record argument ``sc`` (a JavaScript engine passes a number to a function it does not inline
+    as a new heap object, a record as a pointer)."""
     reps, reduced = _eliminated(kernel)
     pr = _JS()
     arrays = [a for a, _ in kernel.arrays]
-    args = [*arrays, *kernel.scalars, *(a for a, _, _ in kernel.records)]
+    scalars = ["sc"] if scalar_record else list(kernel.scalars)
+    args = [*arrays, *scalars, *(a for a, _, _ in kernel.records)]
     doc = kernel.doc
+    if scalar_record:
+        doc += " Scalars are the fields of sc."
     if kernel.record is not None:  # a loop passes the record it got before: no allocation
         args.append("out")
         doc += " Into out when given (a record of this function), else into a new record."
     lines = [f"/** {doc} ({_count(kernel)} operations) */",
              f"export function {kernel.name}({', '.join(args)}) {{"]  # fmt: skip
+    if scalar_record:
+        free = _free_names(reps, reduced)
+        used = [name for name in kernel.scalars if name in free]
+        if used:
+            lines += _js_destructure(used, "sc")
     for arg, f in _used_fields(kernel, reps, reduced):
         lines.append(f"  const {arg}_{f} = {arg}.{f};")
     for sym, e in reps:
@@ -282,8 +300,9 @@ JS_HEADER = """\
 // The plant's and the controller's closed-form terms, generated: DO NOT EDIT.
 // Regenerate with `python -m dualarm.checks.codegen` (sympy {version}, common-subexpression
 // elimination), printed from the symbolic model dualarm.checks.kernel_model: the kernels of
-// the modules of dualarm.model.generated and the arm regressor. Records are plain objects with the
-// fields of the Python named tuples; arrays are flat and row-major.
+// the modules of dualarm.model.generated and the arm regressor. A kernel's scalars are the
+// fields of its first record, sc (named as in the Python kernel); the other records are plain
+// objects with the fields of the Python named tuples; arrays are flat and row-major.
 """
 
 
@@ -320,12 +339,21 @@ def _js_constants() -> list[str]:
     return lines
 
 
+def _js_destructure(names: list[str], record: str) -> list[str]:
+    """``const { a, b, ... } = record;`` wrapped at the module's width."""
+    body = textwrap.wrap(", ".join(names), WIDTH - 4, break_long_words=False)
+    if len(body) == 1 and len(f"  const {{ {body[0]} }} = {record};") <= WIDTH:
+        return [f"  const {{ {body[0]} }} = {record};"]
+    return ["  const {", *(f"    {b}" for b in body), f"  }} = {record};"]
+
+
 def javascript_module() -> str:
     """The kernels of :func:`dualarm.checks.kernel_model.javascript_kernels` as an ES module
-    (records are plain objects, arrays flat and row-major), after the loop's named numbers."""
+    (scalars and records are plain objects, arrays flat and row-major), after the loop's named
+    numbers."""
     out = [JS_HEADER.format(version=sp.__version__), *_js_constants()]
     for k in javascript_kernels():
-        out += [*_js_kernel(k), ""]
+        out += [*_js_kernel(k, scalar_record=True), ""]
     return "\n".join(out)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from dualarm.checks import codegen
-from dualarm.checks.kernel_model import kernels
+from dualarm.checks.kernel_model import javascript_kernels, kernels
 from dualarm.model.generated import arm_terms, joint_terms, manifold_terms
 
 GENERATED = {"arm_terms": arm_terms, "manifold_terms": manifold_terms, "joint_terms": joint_terms}
@@ -64,10 +64,12 @@ def test_javascript_kernels_compute_the_python_numbers(tmp_path):
     p = arm_terms.arm_position_terms(*args)
     v = manifold_terms.manifold_velocity_terms(0.1, 0.69, 0.3, -0.2, p, p)
     (tmp_path / "plant_terms.mjs").write_text(codegen.javascript_module())
+    names = next(k for k in javascript_kernels() if k.name == "arm_position_terms").scalars
+    scalars = dict(zip(names, [float(x) for x in args], strict=True))
     script = (
         "import * as k from './plant_terms.mjs';\n"
-        f"const p = k.arm_position_terms(...{json.dumps([float(x) for x in args])});\n"
-        "const v = k.manifold_velocity_terms(0.1, 0.69, 0.3, -0.2, p, p);\n"
+        f"const p = k.arm_position_terms({json.dumps(scalars)});\n"
+        "const v = k.manifold_velocity_terms({x: 0.1, y: 0.69, xd: 0.3, thd: -0.2}, p, p);\n"
         "console.log(JSON.stringify([p, v]));\n"
     )
     (tmp_path / "run.mjs").write_text(script)

@@ -88,7 +88,7 @@ process.stdin.on('data', (c) => (data += c));
 process.stdin.on('end', () => {
   const out = JSON.parse(data).map(({name, scalars, records, arrays}) => {
     const arrs = arrays.map((n) => new Float64Array(n));
-    const r = G[name](...arrs, ...scalars, ...records);
+    const r = G[name](...arrs, scalars, ...records);
     return arrs.length ? arrs.map((a) => Array.from(a)) : r;
   });
   process.stdout.write(JSON.stringify(out));
@@ -108,7 +108,9 @@ def test_every_generated_kernel_computes_the_python_numbers():
         for _ in range(25):
             q, scalars, records = _random_call(kernel, rng)
             shapes = [shape for _, shape in kernel.arrays]
-            cases.append({"name": kernel.name, "scalars": scalars, "records": records,
+            cases.append({"name": kernel.name, "scalars": dict(zip(kernel.scalars, scalars,
+                                                                   strict=True)),
+                          "records": records,
                           "arrays": [int(np.prod(s)) for s in shapes]})  # fmt: skip
             if kernel.name == "arm_regressor_terms":
                 sc = dict(zip(kernel.scalars, scalars, strict=True))

@@ -55,7 +55,7 @@ function chainParams(inp) {
 }
 
 /** One arm's trig atoms by the closed-form inverse kinematics (manifold_plant.arm_atoms), into
- * the record a (of atomsRecord); returns the status 0, 1 (out of reach) or 2 (stretched or
+ * the arm's record a (of armRecord); returns the status 0, 1 (out of reach) or 2 (stretched or
  * folded). */
 function armAtoms(a, xe, ye, ce, se, L1, L2, L3, elbow) {
   const wx = xe - L3 * ce;
@@ -93,40 +93,55 @@ function harmlessAtoms(a) {
   a.k1 = 1.0; a.k2 = 1.0;
 }
 
-/** A record of an arm's trig atoms (armAtoms writes it). */
-function atomsRecord() {
+/** An arm's record, the scalars of its generated kernels: its trig atoms (armAtoms writes
+ * them), its lengths, parameters and g, and the joint rates qd, accelerations a and rates v the
+ * kernels are called at (set before each call). */
+function armRecord(L1, L2, L3, b, g) {
   const a = { c1: 0.0, s1: 0.0, c12: 0.0, s12: 0.0, c123: 0.0, s123: 0.0, c2: 0.0, s2: 0.0,
-    c3: 0.0, s3: 0.0, c23: 0.0, s23: 0.0, wx: 0.0, wy: 0.0, k1: 0.0, k2: 0.0 };
+    c3: 0.0, s3: 0.0, c23: 0.0, s23: 0.0, wx: 0.0, wy: 0.0, k1: 0.0, k2: 0.0, L1, L2, L3,
+    beta1: b[0], beta2: b[1], beta3: b[2], beta4: b[3], beta5: b[4], beta6: b[5], g,
+    qd1: 0.0, qd2: 0.0, qd3: 0.0, a1: 0.0, a2: 0.0, a3: 0.0, v1: 0.0, v2: 0.0, v3: 0.0 };
   harmlessAtoms(a);
   return a;
 }
 
-// The generated kernels called with an arm's trig atoms, argument by argument (a spread of an
-// array would allocate it), each into its record o.
-const position = (o, a, L1, L2, L3, b, g) => G.arm_position_terms(a.c1, a.s1, a.c12, a.s12,
-  a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, b[0], b[1], b[2], b[3], b[4],
-  b[5], g, o);
-const rates = (o, a, L1, L2, L3, b, g, w1, w2, w3) => G.arm_rate_terms(a.c1, a.s1, a.c12, a.s12,
-  a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, b[0], b[1], b[2], b[3], b[4],
-  b[5], g, w1, w2, w3, o);
-const jacobianRate = (o, a, L1, L2, L3, w1, w2, w3) => G.arm_jacobian_rate_terms(a.c1, a.s1,
-  a.c12, a.s12, a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23, a.s23, L1, L2, L3, w1, w2, w3, o);
-const regressor = (o, a, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3) =>
-  G.arm_regressor_terms(a.c1, a.s1, a.c12, a.s12, a.c123, a.s123, a.c2, a.s2, a.c3, a.s3, a.c23,
-    a.s23, L1, L2, L3, w1, w2, w3, g, a1, a2, a3, v1, v2, v3, o);
+// The generated kernels of an arm a (its record of armRecord) at joint rates w, each into its
+// record o.
+const position = (o, a) => G.arm_position_terms(a, o);
+function rates(o, a, w1, w2, w3) {
+  a.qd1 = w1; a.qd2 = w2; a.qd3 = w3;
+  return G.arm_rate_terms(a, o);
+}
+function jacobianRate(o, a, w1, w2, w3) {
+  a.qd1 = w1; a.qd2 = w2; a.qd3 = w3;
+  return G.arm_jacobian_rate_terms(a, o);
+}
+/** Y_i (6) at joint rates w, accelerations a1..a3 and rates v1..v3 (arm_regressor_terms). */
+function regressor(o, a, w1, w2, w3, a1, a2, a3, v1, v2, v3) {
+  a.qd1 = w1; a.qd2 = w2; a.qd3 = w3;
+  a.a1 = a1; a.a2 = a2; a.a3 = a3;
+  a.v1 = v1; a.v2 = v2; a.v3 = v3;
+  return G.arm_regressor_terms(a, o);
+}
 
-/** The records of the plant's terms at a manifold state (manifoldTerms writes them). */
+/** The record of the plant at a manifold state (manifoldTerms writes it): the scalars of the
+ * manifold's generated kernels (the state, y and yd, the parameters, the torque tau1..tau6 the
+ * response is asked at) and the records of the arms and of each generated term. */
 function manifoldRecord(cp) {
-  const a1 = atomsRecord(), a2 = atomsRecord(), g = cp.g;
-  const p1 = position(undefined, a1, cp.L11, cp.L12, cp.L13, cp.b1, g);
-  const p2 = position(undefined, a2, cp.L21, cp.L22, cp.L23, cp.b2, g);
-  const v = G.manifold_velocity_terms(0.0, 1.0, 0.0, 0.0, p1, p2);
-  const r1 = rates(undefined, a1, cp.L11, cp.L12, cp.L13, cp.b1, g, 0.0, 0.0, 0.0);
-  const r2 = rates(undefined, a2, cp.L21, cp.L22, cp.L23, cp.b2, g, 0.0, 0.0, 0.0);
-  const dist = disturbanceRecord();
-  const d = G.manifold_dynamics_terms(0.0, 1.0, 0.0, 0.0, cp.m0, cp.I0, g, cp.alpha, p1, p2, r1,
-    r2, v, dist);
-  return { x: 0.0, theta: 0.0, xd: 0.0, thd: 0.0, y: 1.0, a1, a2, p1, p2, v, r1, r2, d, dist };
+  const g = cp.g;
+  const a1 = armRecord(cp.L11, cp.L12, cp.L13, cp.b1, g);
+  const a2 = armRecord(cp.L21, cp.L22, cp.L23, cp.b2, g);
+  const m = { x: 0.0, theta: 0.0, xd: 0.0, thd: 0.0, y: 1.0, yd: 0.0, m0: cp.m0, I0: cp.I0, g,
+    alpha: cp.alpha, d3: cp.d3, tau1: 0.0, tau2: 0.0, tau3: 0.0, tau4: 0.0, tau5: 0.0, tau6: 0.0,
+    a1, a2, p1: null, p2: null, v: null, r1: null, r2: null, d: null, dist: null };
+  m.p1 = position(undefined, a1);
+  m.p2 = position(undefined, a2);
+  m.v = G.manifold_velocity_terms(m, m.p1, m.p2);
+  m.r1 = rates(undefined, a1, 0.0, 0.0, 0.0);
+  m.r2 = rates(undefined, a2, 0.0, 0.0, 0.0);
+  m.dist = disturbanceRecord();
+  m.d = G.manifold_dynamics_terms(m, m.p1, m.p2, m.r1, m.r2, m.v, m.dist);
+  return m;
 }
 
 /** The plant at the manifold state (x, theta, xd, thd) up to the torque, with the disturbances
@@ -154,23 +169,25 @@ function manifoldTerms(m, x, theta, xd, thd, t, dc, cp) {
     harmlessAtoms(a1);
     harmlessAtoms(a2);
   }
-  const g = cp.g;
-  position(p1, a1, cp.L11, cp.L12, cp.L13, cp.b1, g);
-  position(p2, a2, cp.L21, cp.L22, cp.L23, cp.b2, g);
-  G.manifold_velocity_terms(x, y, xd, thd, p1, p2, v);
-  rates(r1, a1, cp.L11, cp.L12, cp.L13, cp.b1, g, v.qd11, v.qd12, v.qd13);
-  rates(r2, a2, cp.L21, cp.L22, cp.L23, cp.b2, g, v.qd21, v.qd22, v.qd23);
-  disturbanceAt(dist, t, dc);
-  G.manifold_dynamics_terms(x, y, xd, v.yd, cp.m0, cp.I0, g, cp.alpha, p1, p2, r1, r2, v, dist,
-    d);
   m.x = x; m.theta = theta; m.xd = xd; m.thd = thd; m.y = y;
+  position(p1, a1);
+  position(p2, a2);
+  G.manifold_velocity_terms(m, p1, p2, v);
+  m.yd = v.yd;
+  rates(r1, a1, v.qd11, v.qd12, v.qd13);
+  rates(r2, a2, v.qd21, v.qd22, v.qd23);
+  disturbanceAt(dist, t, dc);
+  G.manifold_dynamics_terms(m, p1, p2, r1, r2, v, dist, d);
   return status;
 }
 
 /** r_p'' and f of the plant m under the torque tau (manifold_plant.manifold_response), into
  * the record o (one of this function's). */
-const response = (o, m, tau, cp) => G.manifold_response_terms(m.y, cp.alpha, cp.d3, tau[0],
-  tau[1], tau[2], tau[3], tau[4], tau[5], m.p1, m.p2, m.v, m.d, o);
+function response(o, m, tau) {
+  m.tau1 = tau[0]; m.tau2 = tau[1]; m.tau3 = tau[2];
+  m.tau4 = tau[3]; m.tau5 = tau[4]; m.tau6 = tau[5];
+  return G.manifold_response_terms(m, m.p1, m.p2, m.v, m.d, o);
+}
 
 /** The disturbances of Section IV as coefficients (period.disturbance_coefficients). */
 function disturbanceCoefficients(dist) {
@@ -227,7 +244,7 @@ const desiredNormalForce = (t, traj) =>
   traj[TRAJ_FN_MEAN] + traj[TRAJ_FN_AMP] * Math.sin(traj[TRAJ_FN_OMEGA] * t);
 
 function ratesInto(dz, o, t, z, m, r, tau, cp, traj) {
-  response(r, m, tau, cp);
+  response(r, m, tau);
   dz[o] = z[2];
   dz[o + 1] = z[3];
   dz[o + 2] = r.xdd;
@@ -295,11 +312,22 @@ function armAngles(a, thetae, q, o) {
   q[o + 2] = thetae - q1 - q2;
 }
 
+/** An arm's pose record: arm_pose_terms' result, its scalars (angles, lengths) in `at`. */
+function poseRecord(L1, L2, L3) {
+  const at = { q1: 0.0, q2: 0.0, q3: 0.0, L1, L2, L3 };
+  const h = G.arm_pose_terms(at);
+  h.at = at;
+  return h;
+}
+
 /** ||Phi(q)|| of (14) from the angles themselves (manifold_plant.constraint_residual); h1, h2
- * are records of arm_pose_terms. */
+ * are the arms' records of poseRecord. */
 function constraintResidual(q, cp, h1, h2) {
-  G.arm_pose_terms(q[0], q[1], q[2], cp.L11, cp.L12, cp.L13, h1);
-  G.arm_pose_terms(q[3], q[4], q[5], cp.L21, cp.L22, cp.L23, h2);
+  const a1 = h1.at, a2 = h2.at;
+  a1.q1 = q[0]; a1.q2 = q[1]; a1.q3 = q[2];
+  a2.q1 = q[3]; a2.q2 = q[4]; a2.q3 = q[5];
+  G.arm_pose_terms(a1, h1);
+  G.arm_pose_terms(a2, h2);
   const p1x = h1.xe - cp.d1, p1y = h1.ye, p1t = h1.thetae;
   const p2x = cp.d2 - h2.xe, p2y = h2.ye, p2t = -h2.thetae;
   const a = cp.alpha;
@@ -333,10 +361,10 @@ function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, y1, y2) {
       Y[14 * (o + r) + 1] = w * (A[9 * k + 6 + r] * pdd[2]);
     }
     const y = k === 0
-      ? regressor(y1, m.a1, cp.L11, cp.L12, cp.L13, v.qd11, v.qd12, v.qd13, cp.g, qddEq[0],
-        qddEq[1], qddEq[2], qdEq[0], qdEq[1], qdEq[2])
-      : regressor(y2, m.a2, cp.L21, cp.L22, cp.L23, v.qd21, v.qd22, v.qd23, cp.g, qddEq[3],
-        qddEq[4], qddEq[5], qdEq[3], qdEq[4], qdEq[5]);
+      ? regressor(y1, m.a1, v.qd11, v.qd12, v.qd13, qddEq[0], qddEq[1], qddEq[2], qdEq[0],
+        qdEq[1], qdEq[2])
+      : regressor(y2, m.a2, v.qd21, v.qd22, v.qd23, qddEq[3], qddEq[4], qddEq[5], qdEq[3],
+        qdEq[4], qdEq[5]);
     const b = 14 * o + 2 + 6 * k;  // Y_i's block: rows o .. o + 2, columns 2 + 6 k ..
     Y[b] = y.Y11; Y[b + 1] = y.Y12; Y[b + 2] = y.Y13; Y[b + 3] = y.Y14; Y[b + 4] = y.Y15;
     Y[b + 5] = y.Y16;
@@ -348,13 +376,11 @@ function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, y1, y2) {
 }
 
 /** The controller's scratch arrays and records, allocated once per run. */
-function controllerWork(m, cp) {
+function controllerWork(m) {
   const f = (n) => new Float64Array(n);
-  const y = (a, L1, L2, L3) => regressor(undefined, a, L1, L2, L3, 0.0, 0.0, 0.0, cp.g, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0);
+  const y = (a) => regressor(undefined, a, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   return { rdEq: f(6), rddEq: f(6), qdEq: f(6), qddEq: f(6), tmp: f(6), Y: f(84), Yr: f(84),
-    pdd: f(3), dfbar: f(6), T: f(6), y1: y(m.a1, cp.L11, cp.L12, cp.L13),
-    y2: y(m.a2, cp.L21, cp.L22, cp.L23) };
+    pdd: f(3), dfbar: f(6), T: f(6), y1: y(m.a1), y2: y(m.a2) };
 }
 
 /** The law's gains with every array a Float64Array (one element kind in the loop). */
@@ -524,12 +550,11 @@ export function simulate(input) {
   const ref = { rp: rpD, rpDot: rpDDot, rpDdot: rpDDdot, f: fD };
   // the records of the plant at t_k and at an RK4 stage, of its response, of the rows' poses
   const m = manifoldRecord(cp), mStage = manifoldRecord(cp);
-  const r = response(undefined, m, tau, cp), rStage = response(undefined, m, tau, cp);
-  const j1 = jacobianRate(undefined, m.a1, cp.L11, cp.L12, cp.L13, 0.0, 0.0, 0.0);
-  const j2 = jacobianRate(undefined, m.a2, cp.L21, cp.L22, cp.L23, 0.0, 0.0, 0.0);
-  const h1 = G.arm_pose_terms(0.0, 0.0, 0.0, 1.0, 1.0, 1.0);
-  const h2 = G.arm_pose_terms(0.0, 0.0, 0.0, 1.0, 1.0, 1.0);
-  const cw = controllerWork(m, cp);
+  const r = response(undefined, m, tau), rStage = response(undefined, m, tau);
+  const j1 = jacobianRate(undefined, m.a1, 0.0, 0.0, 0.0);
+  const j2 = jacobianRate(undefined, m.a2, 0.0, 0.0, 0.0);
+  const h1 = poseRecord(cp.L11, cp.L12, cp.L13), h2 = poseRecord(cp.L21, cp.L22, cp.L23);
+  const cw = controllerWork(m);
   const done = (rows, status) => ({ out, rows, status, width: W });
   let tEnd = 0.0;
   for (let k = 0; k < n; k++) {
@@ -537,7 +562,7 @@ export function simulate(input) {
     const st = manifoldTerms(m, z[0], z[1], z[2], z[3], tEnd, dc, cp);
     if (st !== MANIFOLD_OK) return done(k, manifoldStop(st));
     if (k > 0) {  // the force the sensor reads at t_k: the plant's under the previous torque
-      response(r, m, tau, cp);
+      response(r, m, tau);
       fMeas[0] = r.fx;
       fMeas[1] = r.fy;
       fMeas[2] = r.mz;
@@ -547,10 +572,9 @@ export function simulate(input) {
       if (big > forceLimit) return done(k, STOP_FORCE_LIMIT);
     }
     const v = m.v;
-    jacobianRate(j1, m.a1, cp.L11, cp.L12, cp.L13, v.qd11, v.qd12, v.qd13);
-    jacobianRate(j2, m.a2, cp.L21, cp.L22, cp.L23, v.qd21, v.qd22, v.qd23);
-    G.joint_kinematics_into(kin.Jq, kin.Jinv, kin.Jqd, kin.A, kin.Ad, m.x, m.y, m.xd, v.yd,
-      cp.alpha, cp.d3, m.p1, m.p2, j1, j2);
+    jacobianRate(j1, m.a1, v.qd11, v.qd12, v.qd13);
+    jacobianRate(j2, m.a2, v.qd21, v.qd22, v.qd23);
+    G.joint_kinematics_into(kin.Jq, kin.Jinv, kin.Jqd, kin.A, kin.Ad, m, m.p1, m.p2, j1, j2);
     if (jqCondition(kin.Jq, kin.Jinv) > JQ_CONDITION_LIMIT) return done(k, STOP_SINGULAR);
     armAngles(m.a1, m.theta, q, 0);
     armAngles(m.a2, -m.theta, q, 3);
@@ -588,7 +612,8 @@ export function manifoldConfiguration(x, theta, inp) {
   const q = new Float64Array(6);
   if (!(Math.abs(x) < d3)) return { q, status: MANIFOLD_OFF_CIRCLE };
   const y = Math.sqrt(d3 * d3 - x * x), ce = Math.cos(theta), se = Math.sin(theta);
-  const a1 = atomsRecord(), a2 = atomsRecord();
+  const a1 = armRecord(L[0], L[1], L[2], [0, 0, 0, 0, 0, 0], 0.0);
+  const a2 = armRecord(L[3], L[4], L[5], [0, 0, 0, 0, 0, 0], 0.0);
   const st1 = armAtoms(a1, x + g[GEOM_D1], y, ce, se, L[0], L[1], L[2], inp.elbow[0]);
   const st2 = armAtoms(a2, g[GEOM_D2] - x, y, ce, -se, L[3], L[4], L[5], inp.elbow[1]);
   if (st1 === 1) return { q, status: MANIFOLD_ROBOT1_OUT_OF_REACH };

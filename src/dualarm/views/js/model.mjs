@@ -1,8 +1,9 @@
 // The plant's and the controller's closed-form terms, generated: DO NOT EDIT.
 // Regenerate with `python -m dualarm.checks.codegen` (sympy 1.14.0, common-subexpression
 // elimination), printed from the symbolic model dualarm.checks.kernel_model: the kernels of
-// the modules of dualarm.model.generated and the arm regressor. Records are plain objects with the
-// fields of the Python named tuples; arrays are flat and row-major.
+// the modules of dualarm.model.generated and the arm regressor. A kernel's scalars are the
+// fields of its first record, sc (named as in the Python kernel); the other records are plain
+// objects with the fields of the Python named tuples; arrays are flat and row-major.
 
 // The loop's named numbers (dualarm.sim.result, dualarm.model, dualarm.control).
 export const STOP_COMPLETED = 0;
@@ -58,8 +59,12 @@ export const ROW_LAYOUT = [
   ["constraint_residual", 43, 1],
 ];
 
-/** One arm's J_i (1) (rows x, y), J_i^{-1}, M_i and G_i (34) from its trig atoms. Into out when given (a record of this function), else into a new record. (65 operations) */
-export function arm_position_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g, out) {
+/** One arm's J_i (1) (rows x, y), J_i^{-1}, M_i and G_i (34) from its trig atoms. Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (65 operations) */
+export function arm_position_terms(sc, out) {
+  const {
+    c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4,
+    beta5, beta6, g
+  } = sc;
   const e0 = L1*s1;
   const e1 = L2*s12;
   const e2 = L3*s123;
@@ -110,8 +115,11 @@ export function arm_position_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3,
   return out;
 }
 
-/** One arm's hand acceleration bias Jdot_i qd_i (x, y) and C_i qd_i (34). Into out when given (a record of this function), else into a new record. (48 operations) */
-export function arm_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, beta1, beta2, beta3, beta4, beta5, beta6, g, qd1, qd2, qd3, out) {
+/** One arm's hand acceleration bias Jdot_i qd_i (x, y) and C_i qd_i (34). Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (48 operations) */
+export function arm_rate_terms(sc, out) {
+  const {
+    c1, s1, c12, s12, c123, s123, s2, s3, s23, L1, L2, L3, beta5, beta6, qd1, qd2, qd3
+  } = sc;
   const e0 = L1*(qd1*qd1);
   const e1 = qd1 + qd2;
   const e2 = L2*(e1*e1);
@@ -132,8 +140,9 @@ export function arm_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23
   return out;
 }
 
-/** One arm's Jdot_i (rows x, y) along its joint rates, from its trig atoms. Into out when given (a record of this function), else into a new record. (21 operations) */
-export function arm_jacobian_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3, out) {
+/** One arm's Jdot_i (rows x, y) along its joint rates, from its trig atoms. Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (21 operations) */
+export function arm_jacobian_rate_terms(sc, out) {
+  const { c1, s1, c12, s12, c123, s123, L1, L2, L3, qd1, qd2, qd3 } = sc;
   const e0 = L1*qd1;
   const e1 = qd1 + qd2;
   const e2 = L2*e1;
@@ -152,8 +161,9 @@ export function arm_jacobian_rate_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3
   return out;
 }
 
-/** One arm's hand pose x^i = [x_e, y_e, theta_e] from its joint angles (Section IV). Into out when given (a record of this function), else into a new record. (18 operations) */
-export function arm_pose_terms(q1, q2, q3, L1, L2, L3, out) {
+/** One arm's hand pose x^i = [x_e, y_e, theta_e] from its joint angles (Section IV). Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (18 operations) */
+export function arm_pose_terms(sc, out) {
+  const { q1, q2, q3, L1, L2, L3 } = sc;
   const e0 = q1 + q2;
   const e1 = e0 + q3;
   if (out === undefined) out = {};
@@ -163,8 +173,9 @@ export function arm_pose_terms(q1, q2, q3, L1, L2, L3, out) {
   return out;
 }
 
-/** V_i = A_i^{-1} P and the joint rates q_i' = V_i r_p' on the constraint manifold (17). Into out when given (a record of this function), else into a new record. (39 operations) */
-export function manifold_velocity_terms(x, y, xd, thd, p1, p2, out) {
+/** V_i = A_i^{-1} P and the joint rates q_i' = V_i r_p' on the constraint manifold (17). Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (39 operations) */
+export function manifold_velocity_terms(sc, p1, p2, out) {
+  const { x, y, xd, thd } = sc;
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -213,8 +224,9 @@ export function manifold_velocity_terms(x, y, xd, thd, p1, p2, out) {
   return out;
 }
 
-/** H_pp^{-1}, the bias r_0 and the force pieces of the reduced model on the manifold. Into out when given (a record of this function), else into a new record. (345 operations) */
-export function manifold_dynamics_terms(x, y, xd, yd, m0, I0, g, alpha, p1, p2, r1, r2, v, dist, out) {
+/** H_pp^{-1}, the bias r_0 and the force pieces of the reduced model on the manifold. Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (345 operations) */
+export function manifold_dynamics_terms(sc, p1, p2, r1, r2, v, dist, out) {
+  const { x, y, xd, yd, m0, I0, g, alpha } = sc;
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -346,8 +358,9 @@ export function manifold_dynamics_terms(x, y, xd, yd, m0, I0, g, alpha, p1, p2, 
   return out;
 }
 
-/** r_p'' and the force f = [f_int; f_n] of (10), (12) under the joint torque tau. Into out when given (a record of this function), else into a new record. (103 operations) */
-export function manifold_response_terms(y, alpha, d3, tau1, tau2, tau3, tau4, tau5, tau6, p1, p2, v, d, out) {
+/** r_p'' and the force f = [f_int; f_n] of (10), (12) under the joint torque tau. Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (103 operations) */
+export function manifold_response_terms(sc, p1, p2, v, d, out) {
+  const { y, alpha, d3, tau1, tau2, tau3, tau4, tau5, tau6 } = sc;
   const p1_Ji11 = p1.Ji11;
   const p1_Ji12 = p1.Ji12;
   const p1_Ji13 = p1.Ji13;
@@ -418,8 +431,9 @@ export function manifold_response_terms(y, alpha, d3, tau1, tau2, tau3, tau4, ta
   return out;
 }
 
-/** J_q, J_q^{-1}, Jdot_q (17) and A_i, Adot_i (5) on the manifold, into the given arrays. (171 operations) */
-export function joint_kinematics_into(Jq, Jq_inv, Jqd, A, Ad, x, y, xd, yd, alpha, d3, p1, p2, j1, j2) {
+/** J_q, J_q^{-1}, Jdot_q (17) and A_i, Adot_i (5) on the manifold, into the given arrays. Scalars are the fields of sc. (171 operations) */
+export function joint_kinematics_into(Jq, Jq_inv, Jqd, A, Ad, sc, p1, p2, j1, j2) {
+  const { x, y, xd, yd, alpha, d3 } = sc;
   const p1_J11 = p1.J11;
   const p1_J12 = p1.J12;
   const p1_J13 = p1.J13;
@@ -629,8 +643,11 @@ export function joint_kinematics_into(Jq, Jq_inv, Jqd, A, Ad, x, y, xd, yd, alph
   Ad[17] = 0;
 }
 
-/** One arm's regressor Y_i (6), M_i a + C_i(q, qd) v + G_i = Y_i beta_i, from trig atoms. Into out when given (a record of this function), else into a new record. (61 operations) */
-export function arm_regressor_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3, c23, s23, L1, L2, L3, qd1, qd2, qd3, g, a1, a2, a3, v1, v2, v3, out) {
+/** One arm's regressor Y_i (6), M_i a + C_i(q, qd) v + G_i = Y_i beta_i, from trig atoms. Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (61 operations) */
+export function arm_regressor_terms(sc, out) {
+  const {
+    c1, c12, c123, c2, s2, c3, s3, c23, s23, L1, L2, qd1, qd2, qd3, g, a1, a2, a3, v1, v2, v3
+  } = sc;
   const e0 = c12*g;
   const e1 = 2*a1;
   const e2 = a2 + e1;
@@ -669,8 +686,9 @@ export function arm_regressor_terms(c1, s1, c12, s12, c123, s123, c2, s2, c3, s3
   return out;
 }
 
-/** One arm's elbow, wrist and hand [x, y] in its own frame from its joint angles (drawing). Into out when given (a record of this function), else into a new record. (18 operations) */
-export function arm_points_terms(q1, q2, q3, L1, L2, L3, out) {
+/** One arm's elbow, wrist and hand [x, y] in its own frame from its joint angles (drawing). Scalars are the fields of sc. Into out when given (a record of this function), else into a new record. (18 operations) */
+export function arm_points_terms(sc, out) {
+  const { q1, q2, q3, L1, L2, L3 } = sc;
   const e0 = L1*Math.cos(q1);
   const e1 = L1*Math.sin(q1);
   const e2 = q1 + q2;

@@ -23,7 +23,8 @@ export function posePoints(x, inp) {
   const { q, status } = manifoldConfiguration(x, theta, inp);
   const arms = [0, 1].map((i) => {
     const o = 3 * i;
-    const p = arm_points_terms(q[o], q[o + 1], q[o + 2], L[o], L[o + 1], L[o + 2]);
+    const p = arm_points_terms({ q1: q[o], q2: q[o + 1], q3: q[o + 2], L1: L[o], L2: L[o + 1],
+      L3: L[o + 2] });
     const own = [[0.0, 0.0], [p.elbow_x, p.elbow_y], [p.wrist_x, p.wrist_y], [p.hand_x, p.hand_y]];
     return own.map(([a, b]) => (i === 0 ? [a - g[GEOM_D1], b] : [g[GEOM_D2] - a, b]));
   });
