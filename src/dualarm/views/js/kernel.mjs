@@ -422,10 +422,18 @@ function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
   for (let i = 0; i < 6; i++) tmp[i] = rddEq[i] - tmp[i];
   matVec(qddEq, Jinv, tmp);
   chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, cw.y1, cw.y2);
+  // Y's blocks: columns 0, 1 (the object) in every row, 2..7 (arm 1) in rows 0..2 only,
+  // 8..13 (arm 2) in rows 3..5 only; the zeros of the others add nothing to Y_r
   for (let i = 0; i < 6; i++) {
-    for (let c = 0; c < 14; c++) {
+    for (let c = 0; c < 2; c++) {
       let acc = 0.0;
       for (let j = 0; j < 6; j++) acc += Jinv[6 * j + i] * Y[14 * j + c];
+      Yr[14 * i + c] = acc;
+    }
+    for (let c = 2; c < 14; c++) {
+      const j0 = c < 8 ? 0 : 3;
+      let acc = 0.0;
+      for (let j = j0; j < j0 + 3; j++) acc += Jinv[6 * j + i] * Y[14 * j + c];
       Yr[14 * i + c] = acc;
     }
   }
@@ -440,18 +448,19 @@ function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
       }
     }
   }
+  const betaHat = ctrl.beta_hat, deltaBeta = ctrl.delta_beta, R = ctrl.R, Delta = ctrl.Delta;
+  const sgn = ctrl.mode === SGN, eps = ctrl.eps;
   for (let i = 0; i < 6; i++) {
     let yb = 0.0, rs = 0.0;
-    for (let j = 0; j < 14; j++) yb += Yr[14 * i + j] * ctrl.beta_hat[j];
-    for (let j = 0; j < 6; j++) rs += ctrl.R[6 * i + j] * s[j];
+    for (let j = 0; j < 14; j++) yb += Yr[14 * i + j] * betaHat[j];
+    for (let j = 0; j < 6; j++) rs += R[6 * i + j] * s[j];
     T[i] = yb - rs;
     if (robust) {  // delta T of (25) and the switching term
       let a = 0.0, b = 0.0;
-      for (let j = 0; j < 14; j++) a += Math.abs(Yr[14 * i + j]) * ctrl.delta_beta[j];
+      for (let j = 0; j < 14; j++) a += Math.abs(Yr[14 * i + j]) * deltaBeta[j];
       for (let j = 0; j < 6; j++) b += Math.abs(Jinv[6 * j + i]) * dfbar[j];
-      const sw = ctrl.mode === SGN ? Math.sign(s[i])
-        : Math.min(1.0, Math.max(-1.0, s[i] / ctrl.Delta[i]));
-      T[i] = T[i] - (a + b) * sw - ctrl.eps * sw;
+      const sw = sgn ? Math.sign(s[i]) : Math.min(1.0, Math.max(-1.0, s[i] / Delta[i]));
+      T[i] = T[i] - (a + b) * sw - eps * sw;
     }
   }
   for (let i = 0; i < 4; i++) T[i] += f[i];  // + B f
