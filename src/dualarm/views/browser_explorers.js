@@ -123,12 +123,14 @@ function dualarmReachingCurves(D, run, built, tReach) {
 function dualarmDashboardCurves(D, run, Delta) {
   "use strict";
   const L = D.layout, W = run.width, N = run.rows, out = run.out;
-  const col = (name, j) => (k) => out[k * W + L[name] + j];
-  const diff = (j) => (k) => (out[k * W + L.p + j] - out[k * W + L.p_des + j]) * 1e3;
-  const fns = { e_x: diff(0), e_th: diff(2), f_int_x: col("f", 0), f_int_y: col("f", 1),
-    m_int_z: col("f", 2), f_n: col("f", 3), f_nd: col("f_des", 3) };
-  for (let i = 0; i < 6; i++) fns["s" + (i + 1)] = (k) => out[k * W + L.s + i] / Delta[i];
-  for (let i = 0; i < 6; i++) fns["tau" + (1 + Math.floor(i / 3)) + (1 + (i % 3))] = col("tau", i);
+  // each curve as [column, column subtracted from it (-1: none), factor, divisor]
+  const how = { e_x: [L.p, L.p_des, 1e3, 1], e_th: [L.p + 2, L.p_des + 2, 1e3, 1],
+    f_int_x: [L.f, -1, 1, 1], f_int_y: [L.f + 1, -1, 1, 1], m_int_z: [L.f + 2, -1, 1, 1],
+    f_n: [L.f + 3, -1, 1, 1], f_nd: [L.f_des + 3, -1, 1, 1] };
+  for (let i = 0; i < 6; i++) how["s" + (i + 1)] = [L.s + i, -1, 1, Delta[i]];
+  for (let i = 0; i < 6; i++) {
+    how["tau" + (1 + Math.floor(i / 3)) + (1 + (i % 3))] = [L.tau + i, -1, 1, 1];
+  }
   const t = (k) => out[k * W + L.t];
   const nb = Math.min(D.buckets, Math.max(1, Math.floor(N / 2)));
   const t0 = t(0), t1 = t(N - 1), step = (t1 - t0) / nb;
@@ -146,17 +148,25 @@ function dualarmDashboardCurves(D, run, Delta) {
   const f32 = Math.fround;
   const res = { t: [] };
   for (const b of keep) res.t.push(f32(edges[b]), f32(0.5 * (edges[b] + edges[b + 1])));
+  const v = new Float64Array(N); // one curve's samples, then its buckets' extremes
   for (const key of D.curves) {
-    const f = fns[key], y = [];
+    const [c, minus, factor, divisor] = how[key];
+    for (let i = 0; i < N; i++) {
+      const o = i * W;
+      v[i] = minus >= 0 ? (out[o + c] - out[o + minus]) * factor : out[o + c] / divisor;
+    }
+    const y = new Array(2 * keep.length);
+    let n = 0;
     for (const b of keep) {
-      let lo = idx[b], imin = lo, imax = lo, vmin = f(lo), vmax = vmin;
-      for (let i = lo + 1; i < idx[b + 1]; i++) {
-        const v = f(i);
-        if (v < vmin) { vmin = v; imin = i; }
-        if (v > vmax) { vmax = v; imax = i; }
+      const lo = idx[b], hi = idx[b + 1];
+      let imin = lo, imax = lo, vmin = v[lo], vmax = vmin;
+      for (let i = lo + 1; i < hi; i++) {
+        const x = v[i];
+        if (x < vmin) { vmin = x; imin = i; }
+        if (x > vmax) { vmax = x; imax = i; }
       }
-      if (imin <= imax) y.push(f32(vmin), f32(vmax));
-      else y.push(f32(vmax), f32(vmin));
+      if (imin <= imax) { y[n++] = f32(vmin); y[n++] = f32(vmax); }
+      else { y[n++] = f32(vmax); y[n++] = f32(vmin); }
     }
     res[key] = y;
   }
