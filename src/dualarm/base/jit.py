@@ -70,6 +70,58 @@ if JIT_ENABLED:
     CACHE_DIR = _root / f"numba-{source_digest()}"
     _numba.config.CACHE_DIR = str(CACHE_DIR)
 
+#: The package folder; :class:`PackageCacheLocator` names its modules' cache folders from it.
+PACKAGE_ROOT = Path(__file__).resolve().parents[1]
+
+
+def package_cache_subpath(py_file: str | Path) -> str | None:
+    """The cache folder (inside :data:`CACHE_DIR`) of the kernels defined in ``py_file``, named
+    by the module's folder inside the package (``"dualarm-model-generated"``); None for a file
+    outside the package."""
+    folder = Path(os.path.realpath(py_file)).parent
+    try:
+        inside = folder.relative_to(PACKAGE_ROOT)
+    except ValueError:
+        return None
+    return "-".join((PACKAGE_ROOT.name, *inside.parts))
+
+
+if JIT_ENABLED:  # pragma: no branch
+    from numba.core import caching as _caching
+
+    #: True when copies of the package share one compile cache (:class:`PackageCacheLocator`):
+    #: recent numba keys its cache index on each source file's content; older versions key it
+    #: on the file's time stamp, which differs between copies, and keep numba's own locator.
+    SHARED_CACHE = hasattr(_caching, "_hash_source_file")
+else:  # pragma: no cover
+    SHARED_CACHE = False
+
+if SHARED_CACHE:
+
+    class PackageCacheLocator(_caching.UserProvidedCacheLocator):
+        """numba's cache locator for the package's kernels: one cache per content, not per copy.
+
+        numba's own locator names a module's cache folder after the module's absolute path, so
+        that each clone or worktree of the repository would compile every kernel again, though
+        :data:`CACHE_DIR` is keyed on the sources (:func:`source_digest`) and numba's index on
+        each file's content. Named by the module's place inside the package, the folder is the
+        same for every copy of the same sources (a fresh clone, a worktree, a copy that a test
+        makes): each loads the kernels that any of them compiled.
+        """
+
+        def __init__(self, py_func, py_file):
+            super().__init__(py_func, py_file)
+            self._cache_path = os.path.join(_numba.config.CACHE_DIR, package_cache_subpath(py_file))
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if package_cache_subpath(py_file) is None:
+                return None  # not ours: numba's own locators take it
+            return super().from_function(py_func, py_file)
+
+    if PackageCacheLocator not in _caching.CacheImpl._locator_classes:
+        _caching.CacheImpl._locator_classes.insert(0, PackageCacheLocator)
+
 
 def kernel(fn: F | None = None, *, inline: bool = True):
     """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it.
