@@ -301,8 +301,8 @@ def _package_with_a_fifth_law(tmp_path):
     return root
 
 
-def _run_copy(root, cache, jit):
-    env = dict(os.environ, PYTHONPATH=str(root), DUALARM_CACHE_DIR=str(cache))
+def _run_copy(root, jit):
+    env = dict(os.environ, PYTHONPATH=str(root))
     env["DUALARM_NO_JIT"] = "0" if jit else "1"
     proc = subprocess.run(
         [sys.executable, "-c", _RUN_FIFTH], env=env, capture_output=True, text=True, timeout=1200
@@ -316,15 +316,17 @@ def test_a_fifth_law_is_its_function_and_one_registry_entry(tmp_path):
     through simulate, compiled and plain: the loop applies the new law's torque, code 4, and
     the four others are unchanged. The edit of the registry changes the cache key (so the
     compiled loop is rebuilt); a second process loads the compiled loop from the disk cache
-    instead of compiling it again."""
+    instead of compiling it again. The copy compiles into the shared cache (folder keyed on its
+    sources, dualarm.base.jit.CACHE_DIR), like any copy of the package: the fifth law's loop is
+    compiled once per version of the sources, not once per run."""
     from dualarm.base.jit import JIT_ENABLED, source_digest
 
     root = _package_with_a_fifth_law(tmp_path)
     assert source_digest(root / "dualarm") != source_digest()
-    runs = [_run_copy(root, tmp_path / "cache", jit=False)]
+    runs = [_run_copy(root, jit=False)]
     if JIT_ENABLED:
-        runs.append(_run_copy(root, tmp_path / "cache", jit=True))
-        again = _run_copy(root, tmp_path / "cache", jit=True)
+        runs.append(_run_copy(root, jit=True))
+        again = _run_copy(root, jit=True)
         assert again["misses"] == 0 and again["hits"] >= 1, again
         runs.append(again)
     ours = {n: simulate(replace(SC, controller=n, initial_error=(0.02, 0.01)), 0.02).tau[10]
