@@ -13,7 +13,7 @@ from dualarm.sim.loop import simulate
 from dualarm.sim.scenario import paper_scenario
 from dualarm.studies.bounds import UltimateBound
 from dualarm.studies.montecarlo import precision_ratio
-from dualarm.teaching.exercises import CheckResult, as_float
+from dualarm.teaching.exercises import CheckResult, as_float, misconception
 
 __all__ = [
     "check_robust_terms_factor",
@@ -73,7 +73,7 @@ def check_nominal_ball_gain(answer, ub) -> CheckResult:
         )
     right = nominal_ball_gain(ub)
     w = float(np.linalg.norm(ub.dT_max))
-    for wrong, why in (
+    wrongs = (
         (
             w / ub.box_radius,
             "That is where V stops decreasing in ||s||; passing through V to "
@@ -87,9 +87,10 @@ def check_nominal_ball_gain(answer, ub) -> CheckResult:
             sqrt(ub.k_hi / ub.k_lo) * float(np.sum(ub.dT_max)) / ub.box_radius,
             "s^T w <= ||s|| ||w||: the Euclidean norm of delta T, not the sum of its entries.",
         ),
-    ):
-        if isclose(a, wrong, rel_tol=1e-2):
-            return CheckResult(False, why)
+    )
+    why = misconception(a, right, wrongs, rel_tol=1e-2)
+    if why is not None:
+        return CheckResult(False, why)
     if isclose(a, right, rel_tol=1e-2):
         return CheckResult(
             True,

@@ -28,7 +28,7 @@ from dualarm.sliding1d.discrete import (
 )
 from dualarm.studies.forceloop import force_loop
 from dualarm.studies.quasisliding import sampled_kf_limit, start_state
-from dualarm.teaching.exercises import CheckResult, as_float, no_answer
+from dualarm.teaching.exercises import CheckResult, as_float, misconception, no_answer
 
 __all__ = [
     "CYCLE_LAW",
@@ -49,8 +49,12 @@ __all__ = [
 CYCLE_LAW = (200.0, 2.0, 1e-3)
 
 
-def _close(a: float, b: float, rtol: float = 5e-3) -> bool:
-    return math.isclose(a, b, rel_tol=rtol, abs_tol=1e-15)
+# The tolerance of this module's checks: 0.5 % relative (and 1e-15 absolute, for zeros).
+_CLOSE_RTOL, _CLOSE_ATOL = 5e-3, 1e-15
+
+
+def _close(a: float, b: float, rtol: float = _CLOSE_RTOL) -> bool:
+    return math.isclose(a, b, rel_tol=rtol, abs_tol=_CLOSE_ATOL)
 
 
 def cycle_exercise_law() -> ReachingLaw:
@@ -74,7 +78,7 @@ def check_two_cycle_amplitude(answer) -> CheckResult:
             f"kappa h / (2 - q h) = {kT:g} / {2 - qT:g} = {right:.4g}: the cycle "
             f"attracts at the rate 1 - q h = {1 - qT:g} per step.",
         )
-    for wrong, why in (
+    wrongs = (
         (kT / 2.0, "kappa h / 2 is the cycle for q = 0; the proportional part shrinks it"),
         (
             kT / (1.0 - qT),
@@ -84,9 +88,10 @@ def check_two_cycle_amplitude(answer) -> CheckResult:
         (kT, "kappa h is the invariant band, an upper bound; the cycle lies inside it"),
         (kT / (2.0 + qT), "a sign slip: write s_- = (1 - q h) s_+ - kappa h with s_- = -s_+"),
         (2.0 * right, "that is the peak-to-peak; the question asks for the half-amplitude"),
-    ):
-        if _close(a, wrong):
-            return CheckResult(False, f"{why}.")
+    )
+    why = misconception(a, right, wrongs, rel_tol=_CLOSE_RTOL, abs_tol=_CLOSE_ATOL)
+    if why is not None:
+        return CheckResult(False, f"{why}.")
     return CheckResult(
         False, f"{a:.4g} is not it: look for s_+ = -s_- with s_- = (1 - q h) s_+ - kappa h."
     )
@@ -113,7 +118,7 @@ def check_integrator_kf_limit(answer) -> CheckResult:
             f"4 / (2 m_hat + h G) = 4 / ({2 * m:g} + {T * G:g}) = {right:.4g} 1/kg, "
             f"below 2 / m_hat = {2 / m:g}: the p(-1) > 0 condition binds.",
         )
-    for wrong, why in (
+    wrongs = (
         (
             2.0 / m,
             "2 / m_hat is the limit of Gamma alone; the integrator adds h G K_f to "
@@ -127,9 +132,10 @@ def check_integrator_kf_limit(answer) -> CheckResult:
             "2 / (m_hat + delta_m) is the limit of the sgn law's "
             "force cycle; the question is about the linear map of the sat law",
         ),
-    ):
-        if _close(a, wrong):
-            return CheckResult(False, f"{why}.")
+    )
+    why = misconception(a, right, wrongs, rel_tol=_CLOSE_RTOL, abs_tol=_CLOSE_ATOL)
+    if why is not None:
+        return CheckResult(False, f"{why}.")
     return CheckResult(
         False,
         f"{a:.4g} 1/kg is not it: write the characteristic polynomial of the 2 x 2 map "
@@ -162,7 +168,7 @@ def check_sgn_force_cycle(amplitude, kf_limit) -> CheckResult:
     right_A, right_K = sgn_force_amplitude_1d(case), sgn_force_kf_limit_1d(case)
     k0 = right_A * (2.0 - (kn.m_hat + kn.delta_m) * Kf)
     if not _close(A, right_A):
-        for wrong, why in (
+        wrongs = (
             (
                 k0 / (2.0 - kn.m_hat * Kf),
                 "the switching gain grows with the measured force "
@@ -170,9 +176,10 @@ def check_sgn_force_cycle(amplitude, kf_limit) -> CheckResult:
             ),
             (k0 / 2.0, "K_s0 / 2 leaves out Gamma = 1 - m_hat K_f: e_{n+1} = Gamma e_n - K_s sgn"),
             (2.0 * right_A, "that is the peak-to-peak; the question asks for the half-amplitude"),
-        ):
-            if _close(A, wrong):
-                return CheckResult(False, f"{why}.")
+        )
+        why = misconception(A, right_A, wrongs, rel_tol=_CLOSE_RTOL, abs_tol=_CLOSE_ATOL)
+        if why is not None:
+            return CheckResult(False, f"{why}.")
         return CheckResult(False, f"A = {A:.4g} N is not it: set e_a = -A, e_b = +A in the cycle.")
     if not _close(K, right_K):
         if _close(K, 2.0 / kn.m_hat):

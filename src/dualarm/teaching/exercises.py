@@ -29,6 +29,7 @@ __all__ = [
     "as_float",
     "format_vector",
     "compare_vector",
+    "misconception",
 ]
 
 
@@ -100,3 +101,17 @@ def compare_vector(a, expected, rtol: float, atol: float, names, hint: str) -> C
         )
     wrong = ", ".join(f"{names[i]} = {a[i]:.4g}" for i in bad)
     return CheckResult(False, f"{wrong} {'is' if len(bad) == 1 else 'are'} off. {hint}")
+
+
+def misconception(value: float, right: float, wrongs, rel_tol: float, abs_tol: float = 0.0):
+    """The reason for the first ``(wrong, why)`` of ``wrongs`` that the answer ``value`` matches
+    (``math.isclose`` with ``rel_tol`` and ``abs_tol``), or None.
+
+    A wrong value that the right answer ``right`` matches as well is passed over, so that a
+    right answer is never explained as a mistake, whatever the exercise's numbers are.
+    """
+    for wrong, why in wrongs:
+        close = isclose(value, wrong, rel_tol=rel_tol, abs_tol=abs_tol)
+        if close and not isclose(wrong, right, rel_tol=rel_tol, abs_tol=abs_tol):
+            return why
+    return None

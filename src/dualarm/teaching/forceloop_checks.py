@@ -18,7 +18,7 @@ from dualarm.sim.loop import simulate
 from dualarm.sim.scenario import paper_scenario
 from dualarm.studies.bounds import path_configurations
 from dualarm.studies.forceloop import force_loop, force_loop_along
-from dualarm.teaching.exercises import CheckResult, as_float, no_answer
+from dualarm.teaching.exercises import CheckResult, as_float, misconception, no_answer
 
 __all__ = [
     "start_pose",
@@ -169,7 +169,7 @@ def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
     lam = np.sort(np.linalg.eigvals(force_loop(sc, q).S_hat).real)
     e_k, e_r = fastest_force_gain()
     if not isclose(k, e_k, rel_tol=5e-3):
-        for wrong, why in (
+        wrongs = (
             (
                 1.0 / lam[-1],
                 "1/lambda_max kills the fastest mode but leaves the slowest at "
@@ -181,11 +181,10 @@ def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
                 "1/lambda_min kills the slowest mode, but 1 - lambda_max/lambda_min "
                 "is far outside the unit circle",
             ),
-        ):
-            if isclose(k, wrong, rel_tol=5e-3):
-                return CheckResult(
-                    False, f"{why}. Balance |1 - k lambda_min| = |1 - k lambda_max|."
-                )
+        )
+        why = misconception(k, e_k, wrongs, rel_tol=5e-3)
+        if why is not None:
+            return CheckResult(False, f"{why}. Balance |1 - k lambda_min| = |1 - k lambda_max|.")
         return CheckResult(False, f"k = {k:.4g} is not the minimiser of max_j |1 - k lambda_j|.")
     if not isclose(r, e_r, abs_tol=1e-3):
         return CheckResult(False, f"k* is right; rho* = {r:.4g} is not max_j |1 - k* lambda_j|.")

@@ -18,7 +18,7 @@ from dualarm.sim.loop import SimResult
 from dualarm.sim.scenario import paper_scenario
 from dualarm.studies.bounds import reaching_time, reaching_time_bound, ultimate_bound
 from dualarm.studies.reaching_phase import level_time_bound, lyapunov_along
-from dualarm.teaching.exercises import CheckResult, as_float, no_answer
+from dualarm.teaching.exercises import CheckResult, as_float, misconception, no_answer
 
 __all__ = [
     "PER_ROW_EPS",
@@ -72,7 +72,7 @@ def check_per_row_t_max(answer) -> CheckResult:
 
     lam_sym = float(np.linalg.eigvalsh(0.5 * (R + R.T))[0])
     lam_R = float(np.min(np.linalg.eigvals(R).real))
-    for wrong, why in (
+    wrongs = (
         (
             tmax(lam_R, min(PER_ROW_EPS)),
             "The eigenvalues of a non-symmetric R say nothing about "
@@ -90,9 +90,10 @@ def check_per_row_t_max(answer) -> CheckResult:
             tmax(lam_sym, 1.0),
             "The eps of this exercise is per row, (2, 2, 2, 2, 5, 5), not the paper's 1.",
         ),
-    ):
-        if isclose(t, wrong, rel_tol=1e-2) and not isclose(wrong, right, rel_tol=1e-2):
-            return CheckResult(False, why)
+    )
+    why = misconception(t, right, wrongs, rel_tol=1e-2)
+    if why is not None:
+        return CheckResult(False, why)
     if isclose(t, right, rel_tol=1e-2):
         return CheckResult(
             True,
@@ -156,7 +157,7 @@ def check_level_time(answer, run, factor: float = 3.0) -> CheckResult:
     V0 = float(lyapunov_along(run)[0])
     target = factor * V_lim
     right = level_time_bound(V0, V_lim, c3, target)
-    for wrong, why in (
+    wrongs = (
         (
             log(V0 / target) / c3,
             "That leaves out V_lim: V approaches V_lim, not 0, so the exponential is in V - V_lim.",
@@ -171,9 +172,10 @@ def check_level_time(answer, run, factor: float = 3.0) -> CheckResult:
             "That is t_max of (26), the sgn law's bound; "
             "the question asks for the boundary-layer law's level bound.",
         ),
-    ):
-        if isclose(t, wrong, rel_tol=1e-2) and not isclose(wrong, right, rel_tol=1e-2):
-            return CheckResult(False, why)
+    )
+    why = misconception(t, right, wrongs, rel_tol=1e-2)
+    if why is not None:
+        return CheckResult(False, why)
     if isclose(t, right, rel_tol=1e-2):
         return CheckResult(
             True,

@@ -87,3 +87,19 @@ def test_compare_vector_names_the_entries_that_are_off():
     wrong = ex.compare_vector(np.array([1.0, 3.0]), [1.0, 2.0], 1e-3, 0.0, ["a", "b"], "hint")
     assert not wrong and "b = 3" in wrong.message and "hint" in wrong.message
     assert ex.format_vector([1.23456, 0.0]) == "[1.2346 0.    ]"
+
+
+def test_misconception_names_the_first_wrong_value_the_answer_matches():
+    wrongs = ((2.0, "twice"), (3.0, "three times"), (2.001, "near twice"))
+    assert ex.misconception(2.0005, 1.0, wrongs, rel_tol=1e-3) == "twice"
+    assert ex.misconception(3.0, 1.0, wrongs, rel_tol=1e-3) == "three times"
+    assert ex.misconception(5.0, 1.0, wrongs, rel_tol=1e-3) is None
+
+
+def test_misconception_never_calls_a_right_answer_wrong():
+    """A wrong value within the tolerance of the right one is passed over: the answer 1.0 is
+    not explained by the mistake whose value coincides with it."""
+    wrongs = ((1.0005, "a slip that lands on the answer"), (2.0, "twice"))
+    assert ex.misconception(1.0, 1.0, wrongs, rel_tol=1e-3) is None
+    assert ex.misconception(2.0, 1.0, wrongs, rel_tol=1e-3) == "twice"
+    assert ex.misconception(0.0, 0.0, ((1e-16, "zero"),), rel_tol=1e-3, abs_tol=1e-15) is None
