@@ -81,14 +81,18 @@ class Release:
 def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     """Start JupyterLab, open the chapter, release the K_p slider seven times; the measurements.
 
-    With ``quiet``, the releases wait until it is set (at most :data:`QUIET_WAIT` s).
+    With ``quiet``, the browser is started only once it is set (at most :data:`QUIET_WAIT` s):
+    an open JupyterLab page keeps a core busy even while it waits, so nothing but the server
+    (idle) runs before.
     """
     from playwright.sync_api import sync_playwright
 
-    t_start = time.monotonic()
     chapter = ROOT / "book" / CHAPTER
     text = chapter.read_bytes()
     with run_jupyterlab(tmp) as lab, sync_playwright() as p:
+        if quiet is not None:
+            quiet.wait(QUIET_WAIT)
+        t_start = time.monotonic()
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         try:
             with open_offline_page(
@@ -99,7 +103,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
                 timeout=120_000,
                 local_websockets=True,
             ) as page:
-                release = _release(page, t_start, quiet)
+                release = _release(page, t_start)
         finally:
             browser.close()
             with contextlib.suppress(OSError):
@@ -107,7 +111,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     return replace(release, chapter_unchanged=chapter.read_bytes() == text)
 
 
-def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
+def _release(page, t_start: float) -> Release:
     listing = page.locator(".jp-DirListing-content")
     listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
     listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
@@ -135,8 +139,6 @@ def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
         timeout=300_000,
     )
     opened = time.monotonic() - t_start
-    if quiet is not None:
-        quiet.wait(QUIET_WAIT)
     before = page.evaluate(_STATE)
     page.evaluate(f"() => {{ {_VIEW}.dataset.mark = '1'; }}")
     # the key press's own time on the page's clock (performance.now), seen before any handler
