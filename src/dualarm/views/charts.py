@@ -144,16 +144,24 @@ def minmax_decimate(t: np.ndarray, y: np.ndarray, edges: np.ndarray) -> np.ndarr
     out = np.full((2 * nb, y.shape[1]), np.nan)
     idx = np.searchsorted(t, edges, side="left")
     idx[-1] = np.searchsorted(t, edges[-1], side="right")
-    cols = np.arange(y.shape[1])
-    for b in range(nb):
-        lo, hi = idx[b], idx[b + 1]
-        if hi <= lo:
-            continue
-        seg = y[lo:hi]
-        imin, imax = np.argmin(seg, axis=0), np.argmax(seg, axis=0)
-        first = np.where(imin <= imax, seg[imin, cols], seg[imax, cols])
-        second = np.where(imin <= imax, seg[imax, cols], seg[imin, cols])
-        out[2 * b], out[2 * b + 1] = first, second
+    start, count = idx[:-1], np.diff(idx)
+    full = np.flatnonzero(count > 0)  # buckets that hold samples
+    if len(full) == 0:
+        return out
+    # every bucket's rows side by side, padded to the longest: (bucket, row in it, curve)
+    offset = np.arange(count[full].max())
+    inside = offset[None, :] < count[full, None]
+    rows = np.where(inside, start[full, None] + offset[None, :], 0)
+    seg = y[rows]
+    pad = ~inside[:, :, None]
+    # the first occurrence of each extreme, as argmin and argmax of the bucket alone give it
+    imin = np.argmin(np.where(pad, np.inf, seg), axis=1)
+    imax = np.argmax(np.where(pad, -np.inf, seg), axis=1)
+    lo = np.take_along_axis(seg, imin[:, None, :], axis=1)[:, 0]
+    hi = np.take_along_axis(seg, imax[:, None, :], axis=1)[:, 0]
+    min_first = imin <= imax
+    out[2 * full] = np.where(min_first, lo, hi)
+    out[2 * full + 1] = np.where(min_first, hi, lo)
     return out
 
 
