@@ -89,7 +89,7 @@ class ExplorerOutput:
         Wall time to the end of the simulation ("simulate") and in all ("total"), s; for a run
         streamed to the live dashboard "simulate" is the compiled loop's time alone, and
         there are also "first_curve" (from the call to the first slice on its way to the
-        page), "decimate" and "send" (summed over the slices) and "bounds" (t_max (26)).
+        page), "decimate" and "send" (summed over the sends) and "bounds" (t_max (26)).
     superseded : bool
         True when a newer release stopped this run between two slices.
     stream : CurveStream or None
@@ -161,9 +161,10 @@ def explorer_update(
         :class:`~dualarm.views.png_dashboards.Dashboard`. A
         :class:`~dualarm.views.live_dashboard.LiveDashboard` draws in the browser, so the output
         then has no figure and no PNG. The live dashboard gets the run as it grows: the
-        curves after every slice of the compiled loop (:func:`dualarm.sim.loop.run_in_slices`,
-        decimated by a :class:`~dualarm.views.live_dashboard.CurveStream`), so that the page
-        starts drawing the new run after its first slice and completes it like a scope trace.
+        curves after the first slice of the compiled loop (:func:`dualarm.sim.loop.run_in_slices`)
+        and then at most every :data:`SEND_INTERVAL`, decimated by a
+        :class:`~dualarm.views.live_dashboard.CurveStream`, so that the page starts drawing the
+        new run after its first slice and completes it like a scope trace.
     title : str
         Head of the figure's title; the gains that differ from the paper's follow it
         (:func:`dualarm.views.plots.variant_label`), then the run's outcome.
@@ -252,8 +253,9 @@ def _bound(out: ExplorerOutput) -> None:
 
 
 def _slices(scenario, t_final):
-    """The run of ``scenario`` so far after each slice, as :func:`dualarm.sim.loop.run_in_slices`
-    yields it, with a first slice of :data:`FIRST_SLICE_TIME`."""
+    """The run of ``scenario`` (its :class:`dualarm.sim.period.SliceRunner`) after each slice,
+    as :func:`dualarm.sim.loop.run_in_slices` runs it, with a first slice of
+    :data:`FIRST_SLICE_TIME`."""
     with compile_notice("simulate", "the closed loop of Section IV"):  # its setup compiles too
         run = start_run(scenario, t_final)
         per_slice = run.per_slice
@@ -261,8 +263,7 @@ def _slices(scenario, t_final):
         going = run.advance()
         run.per_slice = per_slice
     while True:
-        yield result_from_rows(run.out, int(run.rows), int(run.status), run.n, scenario,
-                               copy=False)  # fmt: skip
+        yield run
         if not going:
             return
         going = run.advance()
@@ -272,7 +273,8 @@ def _stream_run(scenario, t_final, view, out, title, superseded, t0) -> SimResul
     """Run ``scenario`` slice by slice, sending the curves so far to the live ``view`` after
     the first (short) slice and then at most every :data:`SEND_INTERVAL`; None when
     ``superseded()`` said so between two slices. Nothing waits before the first send: t_max
-    (26) is computed after it. The times go to ``out.timings``."""
+    (26) is computed after it. The rows are decimated only when they are sent (the stream
+    decimates each bucket once, whenever it is asked). The times go to ``out.timings``."""
     _, n = sample_count(t_final, float(scenario.Ts))
     stream = out.stream = CurveStream(n, float(scenario.Ts))
     tm = out.timings
@@ -281,26 +283,29 @@ def _stream_run(scenario, t_final, view, out, title, superseded, t0) -> SimResul
     slices = _slices(scenario, t_final)
     while True:
         t1 = time.perf_counter()
-        result = next(slices)  # the last one yielded is the finished run
+        run = next(slices)  # the last one yielded has finished
         t2 = time.perf_counter()
         tm["simulate"] += t2 - t1
-        final = result.status != RUNNING
+        final = int(run.status) != RUNNING
         if not final and superseded is not None and superseded():
             slices.close()
             return None
+        if not final and t2 - sent < SEND_INTERVAL:
+            continue
+        result = result_from_rows(run.out, int(run.rows), int(run.status), run.n, scenario,
+                                  copy=False)  # fmt: skip
         stream.extend(result, final=final)
         t3 = time.perf_counter()
         tm["decimate"] += t3 - t2
         if final:
             break
-        if t3 - sent >= SEND_INTERVAL:
-            view.show(stream.payload(), result, out.t_max, math.inf, title, complete=False,
-                      new_run="first_curve" not in tm)  # fmt: skip
-            sent = time.perf_counter()
-            tm["send"] += sent - t3
-            if "first_curve" not in tm:
-                tm["first_curve"] = sent - t0
-                _bound(out)
+        view.show(stream.payload(), result, out.t_max, math.inf, title, complete=False,
+                  new_run="first_curve" not in tm)  # fmt: skip
+        sent = time.perf_counter()
+        tm["send"] += sent - t3
+        if "first_curve" not in tm:
+            tm["first_curve"] = sent - t0
+            _bound(out)
     if "first_curve" not in tm:  # a run of one slice: it is sent once more, complete
         view.show(stream.payload(), result, out.t_max, math.inf, title, complete=False)
         tm["first_curve"] = time.perf_counter() - t0
