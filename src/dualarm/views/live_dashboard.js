@@ -43,20 +43,34 @@ function render({ model, el }) {
     // when the page got the message drawn last, and the draw's own time (ms, performance.now)
     root.dataset.received = String(received);
     root.dataset.drawMs = String(performance.now() - t0);
-    // when the first curves of this run were on the page (performance.now, ms)
-    if (newRun) root.dataset.firstDrawn = String(performance.now());
+    // uPlot paints its canvases in microtasks that set() queued: these run after them. When
+    // the first curves of this run were painted and the frame that shows them began, and when
+    // the complete run was painted (performance.now, ms).
+    if (newRun) {
+      queueMicrotask(() => { root.dataset.firstDrawn = String(performance.now()); });
+      requestAnimationFrame((ts) => { root.dataset.firstFrame = String(ts); });
+    }
+    if (m.complete !== false) {
+      queueMicrotask(() => { root.dataset.completeDrawn = String(performance.now()); });
+    }
   }
-  // The kernel sets curves and meta in one message; meta's change event comes after both. A
-  // growing run sends faster than a busy page redraws eight charts: draw the newest message
-  // at the next frame, once, however many came in between.
-  let pending = false;
+  // The kernel sets curves and meta in one message; meta's change event comes after both. The
+  // first message of a new run is drawn at once: a frame of a busy page can come long after.
+  // A growing run then sends faster than a busy page redraws eight charts: draw the newest
+  // message at the next frame, once, however many came in between.
+  let frame = 0;
   let received = 0;
   function schedule() {
     received = performance.now();
-    if (pending) return;
-    pending = true;
-    requestAnimationFrame(() => {
-      pending = false;
+    if (root.dataset.revision !== String(model.get("meta").revision)) {
+      cancelAnimationFrame(frame);
+      frame = 0;
+      draw();
+      return;
+    }
+    if (frame) return;
+    frame = requestAnimationFrame(() => {
+      frame = 0;
       draw();
     });
   }
