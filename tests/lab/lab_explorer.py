@@ -57,6 +57,16 @@ _STATE = (
 """
 )
 
+# The times the live dashboard stamps (views/live_dashboard.js), from the key press's event, ms;
+# null unless the run was drawn.
+_PAGE_TIMES = (
+    "() => { const v = "
+    + _VIEW
+    + """; const k = window.__dualarmKeyT, d = v && v.dataset;
+  if (!d || !d.firstDrawn || !d.firstFrame || !d.completeDrawn) return null;
+  return {first: d.firstDrawn - k, frame: d.firstFrame - k, complete: d.completeDrawn - k}; }"""
+)
+
 
 @dataclass
 class Release:
@@ -66,8 +76,12 @@ class Release:
     # per release (RELEASE_KEYS), s, on the test's clock (a round trip to the browser included):
     first_curve_s: list  # key press to the first curves of the new run on the page
     latency_s: list  # key press to the new run complete on the page (the redrawn dashboard)
-    # per release, on the page's clock: the key press's event to the first curves drawn
+    # per release, on the page's clock, from the key press's event: to the first curves of the
+    # new run painted into the charts' canvases, to the frame that shows them, to the complete
+    # run painted
     page_first_curve_s: list
+    page_first_frame_s: list
+    page_complete_s: list
     kernel_s: str  # the kernel's own share (simulation and redraw), from the status line
     before: dict  # {src, status} of the explorer before the release
     after: dict
@@ -150,7 +164,7 @@ def _release(page, t_start: float) -> Release:
     handle = slider.first.locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
     handle.focus()
-    first, latency, page_first = [], [], []
+    first, latency, page_first, page_frame, page_complete = [], [], [], [], []
     state = before
     for key in RELEASE_KEYS:  # K_p: 15 -> 15.5 -> 15 -> ... -> 15.5, each sent on release
         t0 = time.monotonic()
@@ -169,12 +183,11 @@ def _release(page, t_start: float) -> Release:
             timeout=120_000,
         )
         latency.append(time.monotonic() - t0)
-        drawn = page.evaluate(
-            f"() => {{ const v = {_VIEW}; return v && v.dataset.firstDrawn ? "
-            "+v.dataset.firstDrawn - window.__dualarmKeyT : null; }"
-        )
+        drawn = page.evaluate(_PAGE_TIMES)
         if drawn is not None:
-            page_first.append(drawn / 1e3)
+            page_first.append(drawn["first"] / 1e3)
+            page_frame.append(drawn["frame"] / 1e3)
+            page_complete.append(drawn["complete"] / 1e3)
         state = page.evaluate(_STATE)
     after = state
     kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
@@ -184,6 +197,8 @@ def _release(page, t_start: float) -> Release:
         first_curve_s=first,
         latency_s=latency,
         page_first_curve_s=page_first,
+        page_first_frame_s=page_frame,
+        page_complete_s=page_complete,
         kernel_s=kernel.group(1) if kernel else "?",
         before=before,
         after=after,

@@ -10,31 +10,40 @@ get the new run.
 The times from the key press to the new run's first curves on the page (it streams slice by
 slice) and to the run complete, and the kernel's own share (the status line's seconds:
 simulation and sending the curves), are printed (``-s`` shows them); the median time to the
-first curves, on the page's clock, is asserted. No request and no websocket leaves
-127.0.0.1; the kernels are shut down afterwards; the chapter's file is
-not written (autosave is off in the test's settings).
+first curves painted, on the page's clock, is asserted. The time to the frame that shows them
+is printed beside it: headless Chromium composites in software (SwiftShader), and on a busy
+machine its frames come long after the canvases are painted. No request and no websocket leaves
+127.0.0.1; the kernels are shut down afterwards; the chapter's file is not written (autosave is
+off in the test's settings).
 """
 
 from __future__ import annotations
 
 import math
+import os
 import statistics
 
 import pytest
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(900)]
 
-#: Seconds from the key press to the first curves of the new run, the median of the releases
-#: after the first, on the page's clock (the key's event to the end of the first draw of the new
-#: run): a generous ceiling. The run streams slice by slice (its first slice 0.05 s of simulated
-#: time), and the target is 0.3 s; on 21 Dec at a load of about 2.5 on two cores the medians
-#: were 0.46-0.68 s, with the first curves drawn only some 30 ms before the run was complete,
-#: so the target is not met and the test prints the figures for the record.
-FIRST_CURVE_LIMIT = 5.0
+#: Seconds from the key press to the first curves of the new run painted into the charts'
+#: canvases, the median of the releases after the first, on the page's clock (the key's event
+#: to the end of the first paint of the new run): the first slice (0.05 s of simulated time) is
+#: sent as soon as it is done, and the page paints the first message of a new run at once.
+FIRST_CURVE_LIMIT = 0.3
 
 
 def _seconds(values, digits: int) -> str:
     return ", ".join(f"{v:.{digits}f}" for v in values) + " s"
+
+
+def _spread(values) -> str:
+    """Median, min and max of the releases after the first, s."""
+    later = values[1:]
+    if not later:
+        return "none"
+    return f"median {statistics.median(later):.3f} s ({min(later):.3f}-{max(later):.3f})"
 
 
 def test_slider_release_resimulates(quiet_machine, lab_release):
@@ -43,10 +52,14 @@ def test_slider_release_resimulates(quiet_machine, lab_release):
     median = statistics.median(later) if later else math.inf
     print(
         f"\nchapter opened and run down to the explorer in {r.opened_s:.1f} s; "
-        f"{len(r.first_curve_s)} releases of K_p; key press -> first curves of the new run, on "
-        f"the page's clock: {_seconds(r.page_first_curve_s, 3)} (median after the first "
-        f"{median:.3f} s); on the test's clock: {_seconds(r.first_curve_s, 3)}; -> the run "
-        f"complete: {_seconds(r.latency_s, 2)} (in the kernel, last run: {r.kernel_s} s)"
+        f"{len(r.first_curve_s)} releases of K_p (load {os.getloadavg()[0]:.1f}); on the page's "
+        f"clock, from the key press's event, after the first release: to the first curves of "
+        f"the new run painted {_spread(r.page_first_curve_s)}, to the frame that shows them "
+        f"{_spread(r.page_first_frame_s)}, to the run complete {_spread(r.page_complete_s)}; "
+        f"every release: {_seconds(r.page_first_curve_s, 3)} / "
+        f"{_seconds(r.page_first_frame_s, 3)} / {_seconds(r.page_complete_s, 3)}; on the "
+        f"test's clock: to the first curves {_seconds(r.first_curve_s, 3)}, to the run complete "
+        f"{_seconds(r.latency_s, 2)} (in the kernel, last run: {r.kernel_s} s)"
     )
     # the paper's values at the start, and the line says so; after the releases, K_p is not
     assert r.before["status"].startswith("✓ ok: the paper's R_f, R_p, ε, Δ_f, Δ_p, K_f, K_p;")
@@ -58,6 +71,9 @@ def test_slider_release_resimulates(quiet_machine, lab_release):
     assert r.readout == "15.5"
     assert all(f <= t < 60.0 for f, t in zip(r.first_curve_s, r.latency_s, strict=True))
     assert len(r.page_first_curve_s) == len(r.first_curve_s)  # every release drew a new run
+    # each run's first curves painted before the frame that shows them, and not after the run
+    times = zip(r.page_first_curve_s, r.page_first_frame_s, r.page_complete_s, strict=True)
+    assert all(0 < f <= min(frame, c) for f, frame, c in times)
     assert median <= FIRST_CURVE_LIMIT
     assert r.outside == []
     assert r.chapter_unchanged  # no save wrote to the repository's book/
