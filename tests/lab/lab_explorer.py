@@ -14,6 +14,7 @@ What it saw is returned for tests/lab/test_explorer.py to assert.
 from __future__ import annotations
 
 import contextlib
+import os
 import re
 import threading
 import time
@@ -83,6 +84,7 @@ class Release:
     page_first_frame_s: list
     page_complete_s: list
     kernel_s: str  # the kernel's own share (simulation and redraw), from the status line
+    load: float  # the machine's load average (1 min), the higher of before and after the releases
     before: dict  # {src, status} of the explorer before the release
     after: dict
     same_image: bool  # the same dashboard element (uPlot charts or <img>), redrawn in place
@@ -165,6 +167,7 @@ def _release(page, t_start: float) -> Release:
     handle.scroll_into_view_if_needed()
     handle.focus()
     first, latency, page_first, page_frame, page_complete = [], [], [], [], []
+    load = os.getloadavg()[0]
     state = before
     for key in RELEASE_KEYS:  # K_p: 15 -> 15.5 -> 15 -> ... -> 15.5, each sent on release
         t0 = time.monotonic()
@@ -190,6 +193,7 @@ def _release(page, t_start: float) -> Release:
             page_complete.append(drawn["complete"] / 1e3)
         state = page.evaluate(_STATE)
     after = state
+    load = max(load, os.getloadavg()[0])
     kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
     same = page.evaluate(f"() => {_VIEW}.dataset.mark")
     return Release(
@@ -200,6 +204,7 @@ def _release(page, t_start: float) -> Release:
         page_first_frame_s=page_frame,
         page_complete_s=page_complete,
         kernel_s=kernel.group(1) if kernel else "?",
+        load=load,
         before=before,
         after=after,
         same_image=same == "1",
