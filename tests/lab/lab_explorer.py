@@ -14,6 +14,7 @@ What it saw is returned for tests/lab/test_explorer.py to assert.
 from __future__ import annotations
 
 import contextlib
+import os
 import re
 import threading
 import time
@@ -57,6 +58,16 @@ _STATE = (
 """
 )
 
+# The times the live dashboard stamps (views/live_dashboard.js), from the key press's event, ms;
+# null unless the run was drawn.
+_PAGE_TIMES = (
+    "() => { const v = "
+    + _VIEW
+    + """; const k = window.__dualarmKeyT, d = v && v.dataset;
+  if (!d || !d.firstDrawn || !d.firstFrame || !d.completeDrawn) return null;
+  return {first: d.firstDrawn - k, frame: d.firstFrame - k, complete: d.completeDrawn - k}; }"""
+)
+
 
 @dataclass
 class Release:
@@ -66,9 +77,14 @@ class Release:
     # per release (RELEASE_KEYS), s, on the test's clock (a round trip to the browser included):
     first_curve_s: list  # key press to the first curves of the new run on the page
     latency_s: list  # key press to the new run complete on the page (the redrawn dashboard)
-    # per release, on the page's clock: the key press's event to the first curves drawn
+    # per release, on the page's clock, from the key press's event: to the first curves of the
+    # new run painted into the charts' canvases, to the frame that shows them, to the complete
+    # run painted
     page_first_curve_s: list
+    page_first_frame_s: list
+    page_complete_s: list
     kernel_s: str  # the kernel's own share (simulation and redraw), from the status line
+    load: float  # the machine's load average (1 min), the higher of before and after the releases
     before: dict  # {src, status} of the explorer before the release
     after: dict
     same_image: bool  # the same dashboard element (uPlot charts or <img>), redrawn in place
@@ -81,14 +97,18 @@ class Release:
 def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     """Start JupyterLab, open the chapter, release the K_p slider seven times; the measurements.
 
-    With ``quiet``, the releases wait until it is set (at most :data:`QUIET_WAIT` s).
+    With ``quiet``, the browser is started only once it is set (at most :data:`QUIET_WAIT` s):
+    an open JupyterLab page keeps a core busy even while it waits, so nothing but the server
+    (idle) runs before.
     """
     from playwright.sync_api import sync_playwright
 
-    t_start = time.monotonic()
     chapter = ROOT / "book" / CHAPTER
     text = chapter.read_bytes()
     with run_jupyterlab(tmp) as lab, sync_playwright() as p:
+        if quiet is not None:
+            quiet.wait(QUIET_WAIT)
+        t_start = time.monotonic()
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         try:
             with open_offline_page(
@@ -99,7 +119,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
                 timeout=120_000,
                 local_websockets=True,
             ) as page:
-                release = _release(page, t_start, quiet)
+                release = _release(page, t_start)
         finally:
             browser.close()
             with contextlib.suppress(OSError):
@@ -107,7 +127,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     return replace(release, chapter_unchanged=chapter.read_bytes() == text)
 
 
-def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
+def _release(page, t_start: float) -> Release:
     listing = page.locator(".jp-DirListing-content")
     listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
     listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
@@ -135,8 +155,6 @@ def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
         timeout=300_000,
     )
     opened = time.monotonic() - t_start
-    if quiet is not None:
-        quiet.wait(QUIET_WAIT)
     before = page.evaluate(_STATE)
     page.evaluate(f"() => {{ {_VIEW}.dataset.mark = '1'; }}")
     # the key press's own time on the page's clock (performance.now), seen before any handler
@@ -148,7 +166,8 @@ def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
     handle = slider.first.locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
     handle.focus()
-    first, latency, page_first = [], [], []
+    first, latency, page_first, page_frame, page_complete = [], [], [], [], []
+    load = os.getloadavg()[0]
     state = before
     for key in RELEASE_KEYS:  # K_p: 15 -> 15.5 -> 15 -> ... -> 15.5, each sent on release
         t0 = time.monotonic()
@@ -167,14 +186,14 @@ def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
             timeout=120_000,
         )
         latency.append(time.monotonic() - t0)
-        drawn = page.evaluate(
-            f"() => {{ const v = {_VIEW}; return v && v.dataset.firstDrawn ? "
-            "+v.dataset.firstDrawn - window.__dualarmKeyT : null; }"
-        )
+        drawn = page.evaluate(_PAGE_TIMES)
         if drawn is not None:
-            page_first.append(drawn / 1e3)
+            page_first.append(drawn["first"] / 1e3)
+            page_frame.append(drawn["frame"] / 1e3)
+            page_complete.append(drawn["complete"] / 1e3)
         state = page.evaluate(_STATE)
     after = state
+    load = max(load, os.getloadavg()[0])
     kernel = re.search(r"\(([0-9.]+) s\)\s*$", after["status"])
     same = page.evaluate(f"() => {_VIEW}.dataset.mark")
     return Release(
@@ -182,7 +201,10 @@ def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
         first_curve_s=first,
         latency_s=latency,
         page_first_curve_s=page_first,
+        page_first_frame_s=page_frame,
+        page_complete_s=page_complete,
         kernel_s=kernel.group(1) if kernel else "?",
+        load=load,
         before=before,
         after=after,
         same_image=same == "1",
