@@ -159,10 +159,10 @@ def _latency(page) -> dict:
 def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
     """Chapter 09's explorer at the paper's 8 s run: the median time from a slider's release to
     the frame after the redrawn dashboard, printed with its parts (the worker's run, the answer,
-    the curves, the panels' data set, their canvases drawn), and held under LATENCY_CEILING_MS in a Chromium that
-    draws its canvases on the CPU, as a reader's browser draws them on its GPU; the figure with
-    the suite's SwiftShader GL (a GPU emulated in software: slower than the CPU rasteriser) is
-    printed beside it."""
+    the curves, the panels' data set, their canvases drawn), and held under LATENCY_CEILING_MS
+    in a Chromium that draws its canvases on the CPU, as a reader's browser draws them on its
+    GPU; the figure with the suite's SwiftShader GL (a GPU emulated in software: slower than
+    the CPU rasteriser) is printed beside it."""
     from tests.chromium import CHROMIUM, CHROMIUM_ARGS, open_offline_page
 
     with offline_page(pages["gain"]) as page:
