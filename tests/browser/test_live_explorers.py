@@ -7,6 +7,7 @@ printed (the median) and held under a generous ceiling."""
 
 from __future__ import annotations
 
+import math
 import statistics
 
 import numpy as np
@@ -75,7 +76,7 @@ RELEASE = """async ([key, pos]) => {
   const d = root.dataset;
   return { ms, runMs: Number(d.runMs), waitMs: Number(d.waitMs), curvesMs: Number(d.curvesMs),
            drawMs: Number(d.drawMs), setMs: Number(d.drawnAt) - t0,
-           paintMs: Number(d.paintedAt) - t0, samples: Number(d.samples),
+           paintMs: Number(d.paintedAt) - t0, samples: Number(d.samples), tMax: Number(d.tMax),
            ex: ch.board.charts.ex.data[1], t: ch.board.charts.ex.data[0],
            norm: ch.reaching ? ch.reaching.data[1] : null,
            status: root.querySelector('.dualarm-status').textContent,
@@ -106,7 +107,8 @@ GAIN_MOVES = {"t_final": 2.0, "R_f": 3.0, "R_p": 3.5, "eps": 0.5, "Delta_f_scale
 
 def test_every_gain_control_reruns_at_its_value(offline_page, pages):
     """Each of the eleven sliders in turn, then the reset button: the page re-simulates and its
-    panels hold the run of :func:`dualarm.simulate` at the values chosen."""
+    panels hold the run of :func:`dualarm.simulate` at the values chosen, and its status line
+    gives Python's t_max (26) for them (after the initial errors' moves too)."""
     assert set(GAIN_MOVES) == set(SLIDERS)
     values = {}
     with offline_page(pages["gain"]) as page:
@@ -116,6 +118,9 @@ def test_every_gain_control_reruns_at_its_value(offline_page, pages):
             values[key] = 10.0**pos if SLIDERS[key].scale == "log" else pos
             scenario = scenario_from_values({k: v for k, v in values.items() if k != "t_final"})
             _check_run(got, simulate(scenario, values["t_final"]), key)
+            t_max = reaching_time_bound(scenario).t_max  # the initial errors' moves too
+            assert math.isclose(got["tMax"], t_max, rel_tol=1e-9, abs_tol=1e-12), key
+            assert f"t_max (26) = {t_max:.3f} s" in got["status"], (key, got["status"])
         assert "changed: R_f = 1000 (paper: 2000)" in got["status"], got["status"]
         got = page.evaluate(RELEASE, [None, None])
         _check_run(got, simulate(paper_scenario(), 8.0), "reset")

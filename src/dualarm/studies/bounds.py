@@ -43,6 +43,7 @@ from dualarm.sim.scenario import Scenario, desired_motion
 __all__ = [
     "InertiaBounds",
     "ReachingBound",
+    "PATH_SAMPLES",
     "path_configurations",
     "inertia_bounds",
     "reaching_time",
@@ -143,7 +144,11 @@ class ReachingBound:
     method: str
 
 
-def path_configurations(scenario: Scenario, n: int = 121) -> np.ndarray:
+#: The object poses x that :func:`path_configurations` samples by default.
+PATH_SAMPLES = 121
+
+
+def path_configurations(scenario: Scenario, n: int = PATH_SAMPLES) -> np.ndarray:
     """Configurations q (n_conf, 6) covering the desired path of (38) and the initial pose.
 
     The object poses are x on a grid over [min x_d, max x_d] widened to include x(0), and

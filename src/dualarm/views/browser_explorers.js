@@ -31,8 +31,9 @@ function dualarmTmax(lamR, eps, kHi, V0) {
 }
 
 // The kernel input of the gain explorer's slider values v (dualarm.views.sliders
-// .scenario_from_values, then browser_kernel.kernel_input), and t_max (26) of its initial error.
-function dualarmGainInput(D, v) {
+// .scenario_from_values, then browser_kernel.kernel_input), and t_max (26) of its initial error
+// given its inertia figures (js/bounds.mjs's reachingInertia; NaN without them).
+function dualarmGainInput(D, v, inertia) {
   "use strict";
   const inp = JSON.parse(JSON.stringify(D.base));
   inp.Ts = v.Ts;
@@ -47,24 +48,28 @@ function dualarmGainInput(D, v) {
   c.Delta = D.Delta0.map((d, i) => d * (i < 4 ? v.Delta_f_scale : v.Delta_p_scale));
   c.Kf = [v.Kf, v.Kf, v.Kf, v.Kf];
   c.Kp = [v.Kp, v.Kp];
-  // V0 = s(0)' H(q0) s(0) / 2: only s_p(0) is non-zero, so only H's motion block (computed in
-  // Python for the start's initial error)
-  const sp = [0, 1].map((i) => (0.0 - D.rpDDot[i]) + v.Kp * (inp.z0[i] - D.rpD[i]));
-  const h = dualarmInertiaAt(D, v.dx, v.dtheta);
-  const w4 = sp[0] * h[0] + sp[1] * h[1];
-  const w5 = sp[0] * h[1] + sp[1] * h[2];
-  const V0 = 0.5 * (w4 * sp[0] + w5 * sp[1]);
-  const lam = Math.min(v.R_f, v.R_p);
-  return { input: inp, tMax: V0 === 0 ? 0.0 : dualarmTmax(lam, v.eps, h[3], V0) };
+  return { input: inp, tMax: dualarmGainTmax(D, v, inp, inertia) };
 }
 
-// [H_44, H_45, H_55] of H(q(0)) and k_r'' of (26) at the initial error (dx, dtheta): computed
-// in Python for the start's initial error, NaN for another one.
-function dualarmInertiaAt(D, dx, dth) {
+// t_max (26) of the gain explorer's values v and kernel input inp, given the motion block of
+// H(q(0)) and k_r'' at its initial error (inertia: {H44, H45, H55, kHi}): V0 = s(0)' H s(0) / 2,
+// where only s_p(0) is non-zero.
+function dualarmGainTmax(D, v, inp, inertia) {
   "use strict";
-  const T = D.inertia;
-  if (dx === T.start[0] && dth === T.start[1]) return T.startH.concat([D.kHi]);
-  return [NaN, NaN, NaN, NaN];
+  const sp = [0, 1].map((i) => (0.0 - D.rpDDot[i]) + v.Kp * (inp.z0[i] - D.rpD[i]));
+  if (sp[0] === 0.0 && sp[1] === 0.0) return 0.0;
+  if (!inertia) return NaN;
+  const w4 = sp[0] * inertia.H44 + sp[1] * inertia.H45;
+  const w5 = sp[0] * inertia.H45 + sp[1] * inertia.H55;
+  const V0 = 0.5 * (w4 * sp[0] + w5 * sp[1]);
+  return V0 === 0 ? 0.0 : dualarmTmax(Math.min(v.R_f, v.R_p), v.eps, inertia.kHi, V0);
+}
+
+// The inertia figures at the start's initial error, computed in Python at build time.
+function dualarmStartInertia(D) {
+  "use strict";
+  const h = D.inertia.startH;
+  return { H44: h[0], H45: h[1], H55: h[2], kHi: D.kHi };
 }
 
 // The kernel input of the reaching explorer's slider values v (dualarm.views.sliders
@@ -249,6 +254,10 @@ function dualarmBrowserExplorer(root) {
   const board = dualarmDashboard(uPlot, root.querySelector(".dld-charts"), D.colors,
     { logSwitching: D.logSwitching, syncKey: root.id });
   const kernel = window.dualarmKernels.client("vsc");
+  const bounds = window.dualarmKernels.client("bounds");
+  // the inertia figures of t_max (26) by initial error "dx,dtheta" (the start's from Python)
+  const inertiaAt = new Map();
+  if (D.kind === "gain") inertiaAt.set(D.inertia.start.join(","), dualarmStartInertia(D));
   const marks = { tMax: null, tReach: null }; // the vertical lines of the reaching figure
   const sChart = D.kind === "reaching" ? reachingChart() : null;
   const values = Object.assign({}, D.start);
@@ -292,8 +301,8 @@ function dualarmBrowserExplorer(root) {
     const reach = Number.isFinite(fig.tReach) ? fig.tReach.toFixed(3) + " s" : "not reached";
     const bound = Number.isFinite(tMax)
       ? "t_max (26) = " + fmt(tMax, 3) + " s" + (tMax === 0 ? " (s(0) = 0: no reaching phase)" : "")
-      : "t_max (26) for this initial error is computed in JupyterLab, not in the page (its V0 " +
-        "and k_r'' need the inertia at the new initial pose)";
+      : "t_max (26) is not defined here (a pose of the path widened to this initial error " +
+        "is out of the arms' reach or singular)";
     let text = dualarmValuesNote(D, v) + ": " + fig.outcome + "; " + bound +
       " (a bound for the ideal sgn law to reach s = 0); time to enter the layer |s_i| ≤ Δ_i " +
       reach + " (sat: not what (26) bounds, and that s stays there is observed, not proven)";
@@ -316,6 +325,16 @@ function dualarmBrowserExplorer(root) {
     status.innerHTML = "<i>simulating in your browser…</i>";
     let run;
     try {
+      if (D.kind === "gain") {
+        const key = v.dx + "," + v.dtheta;
+        if (!inertiaAt.has(key)) {
+          const got = await bounds.run({ inp: built.input, dx: v.dx, dtheta: v.dtheta,
+            n: D.pathSamples });
+          if (got === null) return; // a newer release took over
+          inertiaAt.set(key, got);
+        }
+        built.tMax = dualarmGainTmax(D, v, built.input, inertiaAt.get(key));
+      }
       run = await kernel.run(built.input);
     } catch (err) {
       status.textContent = "✗ failed: the browser kernel stopped: " + err.message;

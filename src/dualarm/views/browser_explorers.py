@@ -13,9 +13,11 @@ What the page computes and what is computed here:
 * Here, at build time: the kernel input of the base scenario
   (:func:`dualarm.views.browser_kernel.kernel_input`), the desired pose and velocity at t = 0,
   the base boundary layer, k_r'' of (26) (path method) and, for the gain explorer, the motion
-  block of H(q(0)) at the start's initial error (V0 of (26)). Both depend on the initial
-  error, so for another initial error the gain explorer's page gives no t_max (a table over
-  the sliders' initial errors would not fit the page's size limit).
+  block of H(q(0)) at the start's initial error (V0 of (26)).
+* In the page's worker (``js/bounds.mjs``, on the loop's model): the same two inertia figures
+  for any other initial error the reader sets (both depend on it: H at the new initial pose, and
+  k_r'' over the path widened to it), so that the gain explorer gives t_max (26) at every
+  setting; the tests hold them against Python's.
 * In the page (``browser_explorers.js``): the slider values' kernel input (as
   :func:`dualarm.views.sliders.scenario_from_values` or
   :func:`~dualarm.views.sliders.reaching_scenario` and then ``kernel_input`` would give it; the
@@ -42,7 +44,7 @@ from dualarm.model.params import GEOM_D3
 from dualarm.model.reduced import reduced_dynamics
 from dualarm.sim.result import ROW_LAYOUT, STOP_COMPLETED, STOP_REASONS
 from dualarm.sim.scenario import Scenario, desired_motion, paper_scenario
-from dualarm.studies.bounds import inertia_bounds, initial_switching_function
+from dualarm.studies.bounds import PATH_SAMPLES, inertia_bounds, initial_switching_function
 from dualarm.views import style
 from dualarm.views.browser_kernel import kernel_input
 from dualarm.views.browser_worker import WORKER_KERNELS, worker_script_html
@@ -64,6 +66,7 @@ from dualarm.views.static_explorer import EXPLORER_CSS
 
 __all__ = [
     "EXPLORER_SCRIPT",
+    "EXPLORER_KERNELS",
     "slider_positions",
     "gain_data",
     "reaching_data",
@@ -76,6 +79,10 @@ __all__ = [
 #:
 #: :meta hide-value:
 EXPLORER_SCRIPT = Path(__file__).with_name("browser_explorers.js")
+
+
+#: The worker kernels the explorers use: the loop, and t_max (26)'s inertia figures.
+EXPLORER_KERNELS = {kind: WORKER_KERNELS[kind] for kind in ("vsc", "bounds")}
 
 
 def slider_positions(spec: SliderSpec) -> np.ndarray:
@@ -150,9 +157,10 @@ def gain_data(base_scenario: Scenario | None = None, t_final: float = 8.0) -> di
         start=start,
         sliders=_sliders(SLIDERS, start, paper),
         reset=at_paper(start, paper),
-        # V0 and k_r'' of (26) at the start's initial error (for another one they need the
-        # inertia at another initial pose and over a path widened to it: the page gives none)
+        # V0's H and k_r'' of (26) at the start's initial error (for another one the page
+        # computes them: js/bounds.mjs, on path_configurations' PATH_SAMPLES poses)
         inertia={"start": [start["dx"], start["dtheta"]], "startH": _motion_inertia(base)},
+        pathSamples=PATH_SAMPLES,
     )
     return data
 
@@ -229,7 +237,7 @@ def explorer_html(data: dict, vendor_dir: Path | None = None) -> str:
         '<p class="dualarm-status" aria-live="polite">loading…</p>'
         '<div class="dld-title"></div><div class="dld-charts dse-charts"></div>'
         f'<script type="application/json" class="dbe-data">{text}</script>'
-        f"<script>{js_lib}</script>{worker_script_html({'vsc': WORKER_KERNELS['vsc']})}"
+        f"<script>{js_lib}</script>{worker_script_html(EXPLORER_KERNELS)}"
         f'<script>{script}\ndualarmBrowserExplorer(document.getElementById("{uid}"));</script>'
         "</div>"
     )

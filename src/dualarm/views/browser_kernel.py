@@ -43,6 +43,7 @@ from dualarm.wall.params import WallCase
 
 __all__ = [
     "JS_DIR",
+    "BOUNDS_MODULE",
     "KERNEL_MODULE",
     "MODEL_MODULE",
     "SLIDING1D_MODULE",
@@ -69,6 +70,8 @@ SLIDING1D_MODULE = JS_DIR / "sliding1d.mjs"
 WALL_MODULE = JS_DIR / "wall.mjs"
 #: The wall problem's generated terms (``python -m dualarm.checks.codegen``).
 WALL_MODEL_MODULE = JS_DIR / "wall_model.mjs"
+#: The inertia figures of t_max (26) at any initial error (written, on the loop's model).
+BOUNDS_MODULE = JS_DIR / "bounds.mjs"
 
 
 def _plain(value):

@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from dualarm.views.browser_kernel import (
+    BOUNDS_MODULE,
     KERNEL_MODULE,
     MODEL_MODULE,
     SLIDING1D_MODULE,
@@ -79,6 +80,10 @@ def _sliding1d_warm() -> dict:
     return sliding1d_input(free_motion_case(), 0.05)
 
 
+def _bounds_warm() -> dict:
+    return {"inp": _vsc_warm(), "dx": 0.01, "dtheta": 0.01, "n": 5}
+
+
 def _wall_warm() -> dict:
     from dualarm.wall.cases import chapter_case
 
@@ -90,6 +95,9 @@ WORKER_KERNELS: dict[str, WorkerKernel] = {
     "vsc": WorkerKernel((MODEL_MODULE, KERNEL_MODULE), "simulate", _vsc_warm),
     "sliding1d": WorkerKernel((SLIDING1D_MODULE,), "simulate1d", _sliding1d_warm),
     "wall": WorkerKernel((WALL_MODEL_MODULE, WALL_MODULE), "simulateWall", _wall_warm),
+    "bounds": WorkerKernel(
+        (MODEL_MODULE, KERNEL_MODULE, BOUNDS_MODULE), "reachingInertia", _bounds_warm
+    ),
 }
 
 #: The worker's message loop: a message {kind, input, id} gets {id, result, ms} or {id, error}.

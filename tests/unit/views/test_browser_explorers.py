@@ -21,7 +21,7 @@ from dualarm.sim.loop import start_run
 from dualarm.sim.result import result_from_rows
 from dualarm.studies.bounds import reaching_time_bound
 from dualarm.views import browser_explorers as be
-from dualarm.views.browser_kernel import KERNEL_MODULE, kernel_input
+from dualarm.views.browser_kernel import BOUNDS_MODULE, KERNEL_MODULE, kernel_input
 from dualarm.views.live_dashboard import dashboard_curves
 from dualarm.views.sliders import (
     REACHING_SLIDERS,
@@ -35,6 +35,7 @@ pytestmark = pytest.mark.skipif(shutil.which("node") is None, reason="needs node
 
 _SCRIPT = """
 import { simulate } from %s;
+import { reachingInertia } from %s;
 const S = new Function(%s + "\\nreturn { dualarmSliderValue, dualarmGainInput, " +
   "dualarmReachingInput, dualarmDashboardCurves, dualarmRunFigures, dualarmReachingCurves };")();
 let data = '';
@@ -46,7 +47,11 @@ process.stdin.on('end', () => {
     for (const s of D.sliders) {
       if (pos[s.key] !== undefined) v[s.key] = S.dualarmSliderValue(s, pos[s.key]);
     }
-    const built = D.kind === "gain" ? S.dualarmGainInput(D, v) : S.dualarmReachingInput(D, v);
+    // the gain explorer's inertia figures as the page's worker computes them (js/bounds.mjs)
+    const inertia = D.kind === "gain" ? reachingInertia({ inp: S.dualarmGainInput(D, v).input,
+      dx: v.dx, dtheta: v.dtheta, n: D.pathSamples }) : null;
+    const built = D.kind === "gain" ? S.dualarmGainInput(D, v, inertia)
+      : S.dualarmReachingInput(D, v);
     if (!run) return { v, input: built.input, tMax: built.tMax };
     const r = simulate(built.input);
     const c = S.dualarmDashboardCurves(D, r, built.input.ctrl.Delta);
@@ -62,7 +67,7 @@ process.stdin.on('end', () => {
 
 
 def _node(data: dict, cases: list[dict], run: bool = False) -> list[dict]:
-    script = _SCRIPT % (json.dumps(KERNEL_MODULE.as_uri()),
+    script = _SCRIPT % (json.dumps(KERNEL_MODULE.as_uri()), json.dumps(BOUNDS_MODULE.as_uri()),
                         json.dumps(be.EXPLORER_SCRIPT.read_text()))  # fmt: skip
     proc = subprocess.run(["node", "--input-type=module", "-e", script],
                           input=json.dumps({"D": data, "cases": cases, "run": run}),
@@ -96,25 +101,44 @@ def test_gain_input_equals_python_at_random_slider_values(gain):
     """40 random sets of the eleven sliders' stops (each within its limits: h, the initial
     errors and t_final too, which change n and z(0)), the same at the start's initial error, and
     the start values: the kernel input the page builds equals Python's for the same values, and
-    so does t_max (26) where the page gives it (at the start's initial error)."""
+    so does t_max (26), its inertia figures computed by the page's worker (js/bounds.mjs) at
+    every initial error, and taken from Python's at the start's."""
     rng = np.random.default_rng(8)
     cases = _random_positions(SLIDERS, rng, 21)
     cases += [{**c, "dx": 0.0, "dtheta": 0.0} for c in cases[1:]]  # the start's initial error
     got = _node(gain, cases)
-    ns, shown = set(), 0
+    ns, errors = set(), set()
     for case, js in zip(cases, got, strict=True):
         values = js["v"]
         scenario = scenario_from_values({k: v for k, v in values.items() if k != "t_final"})
         py = json.loads(json.dumps(kernel_input(scenario, values["t_final"])))
         _same_input(js["input"], py, str(case))
         t_max = reaching_time_bound(scenario).t_max
-        if (values["dx"], values["dtheta"]) != (0.0, 0.0) and t_max > 0:  # the page has none
-            assert js["tMax"] is None, case
-            continue
         assert math.isclose(js["tMax"], t_max, rel_tol=1e-9, abs_tol=1e-12), (case, t_max)
         ns.add(py["n"])
-        shown += 1
-    assert len(ns) > 5 and shown >= 20  # the runs differ in length; t_max at the start's error
+        errors.add((values["dx"], values["dtheta"]))
+    assert len(ns) > 5 and len(errors) > 15  # the runs differ in length and in initial error
+
+
+def test_page_inertia_figures_equal_pythons_at_the_start(gain):
+    """The worker's inertia figures at the start's initial error equal the ones Python embeds
+    for it (the page uses the embedded ones there)."""
+    script = (
+        f"import {{ reachingInertia }} from {json.dumps(BOUNDS_MODULE.as_uri())};\n"
+        "let d = ''; process.stdin.on('data', (c) => (d += c));\n"
+        "process.stdin.on('end', () => process.stdout.write(JSON.stringify("
+        "reachingInertia(JSON.parse(d)))));"
+    )
+    start = gain["start"]
+    inp = {"inp": gain["base"], "dx": start["dx"], "dtheta": start["dtheta"],
+           "n": gain["pathSamples"]}  # fmt: skip
+    proc = subprocess.run(["node", "--input-type=module", "-e", script], input=json.dumps(inp),
+                          capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    js = json.loads(proc.stdout)
+    want = [*gain["inertia"]["startH"], gain["kHi"]]
+    got = [js["H44"], js["H45"], js["H55"], js["kHi"]]
+    assert np.allclose(got, want, rtol=1e-12, atol=0.0), (got, want)
 
 
 def test_reaching_input_equals_python_at_random_slider_values():

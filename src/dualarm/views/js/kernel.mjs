@@ -631,3 +631,62 @@ export function manifoldConfiguration(x, theta, inp) {
   armAngles(a2, -theta, q, 3);
   return { q, status: st1 === 2 || st2 === 2 ? MANIFOLD_SINGULAR : MANIFOLD_OK };
 }
+
+/**
+ * H of the transformed model (18) at rest on the constraint manifold: J_q^{-T} M J_q^{-1}, M of
+ * (13) (dualarm.model.reduced.reduced_dynamics at qd = 0), from the same generated terms as
+ * the loop.
+ * @param {object} inp the plant, as dualarm.views.browser_kernel.kernel_input writes it
+ * @returns {function(number, number): {H: Float64Array, status: number}} at(x, theta): H at
+ *   r_p = (x, theta) (6 x 6, row by row; one array, rewritten by each call) and the manifold
+ *   status; H is zeros unless the status is MANIFOLD_OK
+ */
+export function reducedInertia(inp) {
+  const cp = chainParams(inp);
+  const dc = disturbanceCoefficients(inp.dist);
+  const m = manifoldRecord(cp);
+  const j1 = jacobianRate(undefined, m.a1, 0.0, 0.0, 0.0);
+  const j2 = jacobianRate(undefined, m.a2, 0.0, 0.0, 0.0);
+  const f64 = (k) => new Float64Array(k);
+  const Jq = f64(36), Jinv = f64(36), Jqd = f64(36), A = f64(18), Ad = f64(18);
+  const M = f64(36), MJ = f64(36), H = f64(36), Mk = f64(9);
+  const M0 = [cp.m0, cp.m0, cp.I0];
+  const answer = { H, status: MANIFOLD_OK };
+  return function at(x, theta) {
+    H.fill(0.0);
+    answer.status = manifoldTerms(m, x, theta, 0.0, 0.0, 0.0, dc, cp);
+    if (answer.status !== MANIFOLD_OK) return answer;
+    jacobianRate(j1, m.a1, 0.0, 0.0, 0.0);
+    jacobianRate(j2, m.a2, 0.0, 0.0, 0.0);
+    G.joint_kinematics_into(Jq, Jinv, Jqd, A, Ad, m, m.p1, m.p2, j1, j2);
+    // M of (13): block k is M_k + w_k A_k^T M_0 A_k, M_0 = diag(m0, m0, I0), w = (alpha, 1 - alpha)
+    M.fill(0.0);
+    for (let k = 0; k < 2; k++) {
+      const p = k === 0 ? m.p1 : m.p2, w = k === 0 ? cp.alpha : 1.0 - cp.alpha;
+      Mk[0] = p.M11; Mk[1] = p.M12; Mk[2] = p.M13; Mk[3] = p.M12; Mk[4] = p.M22;
+      Mk[5] = p.M23; Mk[6] = p.M13; Mk[7] = p.M23; Mk[8] = p.M33;
+      for (let i = 0; i < 3; i++) {
+        for (let j = 0; j < 3; j++) {
+          let sum = 0.0;
+          for (let l = 0; l < 3; l++) sum += A[9 * k + 3 * l + i] * M0[l] * A[9 * k + 3 * l + j];
+          M[6 * (3 * k + i) + 3 * k + j] = Mk[3 * i + j] + w * sum;
+        }
+      }
+    }
+    for (let i = 0; i < 6; i++) { // M J_q^{-1}
+      for (let j = 0; j < 6; j++) {
+        let sum = 0.0;
+        for (let l = 0; l < 6; l++) sum += M[6 * i + l] * Jinv[6 * l + j];
+        MJ[6 * i + j] = sum;
+      }
+    }
+    for (let i = 0; i < 6; i++) {
+      for (let j = 0; j < 6; j++) {
+        let sum = 0.0;
+        for (let l = 0; l < 6; l++) sum += Jinv[6 * l + i] * MJ[6 * l + j];
+        H[6 * i + j] = sum;
+      }
+    }
+    return answer;
+  };
+}
