@@ -11,6 +11,11 @@ PDF sample, the JupyterLab release) is declared where its tests are, in ``tests/
 ``tests/browser/`` and ``tests/lab/``, with :func:`background`: each such job becomes a session
 fixture, and when the session builds the book the jobs that its selected tests use run one after
 the other in a thread of their own once the build is done, while the unit tests still run.
+
+A session that builds the book ends its report with this schedule as it ran: when the build and
+each background job started and ended, and when the main thread reached the tests of the built
+book and those of the background jobs (:func:`pytest_terminal_summary`), so that the log of a
+run shows which of the two threads held the end of the session.
 """
 
 from __future__ import annotations
@@ -30,6 +35,8 @@ import pytest
 from tests import ROOT
 
 BUILD_TIMEOUT = 3600.0  # seconds for the whole book build
+#: The session's clock: the schedule's report (:func:`pytest_terminal_summary`) counts from it.
+T0 = time.monotonic()
 #: The build's own test: run first among the tests that wait for the build.
 BUILD_TEST = ROOT / "tests" / "book" / "test_build.py"
 
@@ -65,6 +72,8 @@ class _Build:
                 build_command(output), cwd=ROOT, stdout=log, stderr=subprocess.STDOUT
             )
         self._result: BookBuild | None = None
+        #: (start, end) of the build, seconds since :data:`T0`, once it is done.
+        self.span: tuple[float, float] | None = None
         self._lock = threading.Lock()  # the jobs after the build wait for it in their thread
 
     def result(self) -> BookBuild:
@@ -80,6 +89,7 @@ class _Build:
                 rc = -1
             log = self.logfile.read_text(errors="replace")
             self._result = BookBuild(rc, log, self.output / "_build" / "html", self.elapsed())
+            self.span = (self.t0 - T0, time.monotonic() - T0)
         return self._result
 
     def elapsed(self) -> float:
@@ -145,20 +155,25 @@ class _AfterBuild:
         from concurrent.futures import ThreadPoolExecutor
 
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="after-build")
+        #: {job name: (start, end)}, seconds since :data:`T0`, of the jobs that ran.
+        self.spans: dict[str, tuple[float, float]] = {}
         self._futures = {
             name: self._pool.submit(self._run, build, name, tmp_path_factory.mktemp(name))
             for name in names
         }
 
-    @staticmethod
-    def _run(build: _Build, name: str, tmp: Path):
+    def _run(self, build: _Build, name: str, tmp: Path):
         result = build.result()
         job = JOBS[name]
-        if not job.needs_build:
-            return job.run(None, tmp)
-        if not (result.html / "index.html").exists():
-            raise RuntimeError(f"{name}: the book build left no index.html")
-        return job.run(result.html, tmp)
+        start = time.monotonic() - T0
+        try:
+            if not job.needs_build:
+                return job.run(None, tmp)
+            if not (result.html / "index.html").exists():
+                raise RuntimeError(f"{name}: the book build left no index.html")
+            return job.run(result.html, tmp)
+        finally:
+            self.spans[name] = (start, time.monotonic() - T0)
 
     def __contains__(self, name: str) -> bool:
         return name in self._futures
@@ -230,6 +245,41 @@ def pytest_collection_modifyitems(session, config, items):
         )
     )
     items[:] = [i for i, flag in zip(items, is_late, strict=True) if not flag] + late
+    waiting = [i for i in late if _uses_after_build(i)]
+    _MILESTONES.clear()
+    if late:
+        _MILESTONES[late[0].nodeid] = "the tests of the built book start (main thread)"
+    if waiting:
+        _MILESTONES[waiting[0].nodeid] = "the tests of the background jobs start (main thread)"
+
+
+#: {node id: what its start marks} of the first tests of the late groups, and, once they have
+#: started, {what: seconds since T0} in :data:`_REACHED`.
+_MILESTONES: dict[str, str] = {}
+_REACHED: dict[str, float] = {}
+
+
+def pytest_runtest_logstart(nodeid, location):
+    if nodeid in _MILESTONES:
+        _REACHED.setdefault(_MILESTONES[nodeid], time.monotonic() - T0)
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """When the session built the book: when the build, each background job and the late groups
+    of tests ran, in seconds since the plugin was loaded, so that a log shows the critical path."""
+    build = config.stash.get(_BUILD_KEY, None)
+    if build is None:
+        return
+    jobs = config.stash.get(_AFTER_KEY, None)
+    rows = [("the book build", *build.span)] if build.span else []
+    spans = jobs.spans if jobs is not None else {}
+    rows += [(f"background job {name}", *span) for name, span in spans.items()]
+    rows += [(what, at, None) for what, at in _REACHED.items()]
+    rows.append(("the session ends", time.monotonic() - T0, None))
+    terminalreporter.write_sep("=", "schedule (s since the session started)")
+    for what, start, end in sorted(rows, key=lambda r: r[1]):
+        when = f"{start:7.0f}" + (f" - {end:7.0f} ({end - start:.0f} s)" if end is not None else "")
+        terminalreporter.write_line(f"{when}  {what}")
 
 
 @pytest.fixture(scope="session", autouse=True)
