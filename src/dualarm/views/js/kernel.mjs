@@ -54,10 +54,12 @@ function chainParams(inp) {
   };
 }
 
-/** One arm's trig atoms by the closed-form inverse kinematics (manifold_plant.arm_atoms), into
- * the arm's record a (of armRecord); returns the status 0, 1 (out of reach) or 2 (stretched or
- * folded). */
-function armAtoms(a, xe, ye, ce, se, L1, L2, L3, elbow) {
+/** One arm's trig atoms by the closed-form inverse kinematics (manifold_plant.arm_atoms) at
+ * the hand pose a.xe, a.ye, a.ce, a.se, into the arm's record a (of armRecord); returns the
+ * status 0, 1 (out of reach) or 2 (stretched or folded). */
+function armAtoms(a) {
+  const xe = a.xe, ye = a.ye, ce = a.ce, se = a.se;
+  const L1 = a.L1, L2 = a.L2, L3 = a.L3, elbow = a.elbow;
   const wx = xe - L3 * ce;
   const wy = ye - L3 * se;
   let c2 = (wx * wx + wy * wy - L1 * L1 - L2 * L2) / (2.0 * L1 * L2);
@@ -94,10 +96,12 @@ function harmlessAtoms(a) {
 }
 
 /** An arm's record, the scalars of its generated kernels: its trig atoms (armAtoms writes
- * them), its lengths, parameters and g, and the joint rates qd, accelerations a and rates v the
- * kernels are called at (set before each call). */
-function armRecord(L1, L2, L3, b, g) {
-  const a = { c1: 0.0, s1: 0.0, c12: 0.0, s12: 0.0, c123: 0.0, s123: 0.0, c2: 0.0, s2: 0.0,
+ * them from the hand pose xe, ye, cos and sin of its angle), its lengths, elbow sign, parameters
+ * and g, and the joint rates qd, accelerations a and rates v the kernels are called at (set
+ * before each call). A number passed to a function the engine does not inline is boxed on the
+ * heap; a field of a record is written in place. */
+function armRecord(L1, L2, L3, elbow, b, g) {
+  const a = { xe: 0.0, ye: 0.0, ce: 1.0, se: 0.0, elbow, c1: 0.0, s1: 0.0, c12: 0.0, s12: 0.0, c123: 0.0, s123: 0.0, c2: 0.0, s2: 0.0,
     c3: 0.0, s3: 0.0, c23: 0.0, s23: 0.0, wx: 0.0, wy: 0.0, k1: 0.0, k2: 0.0, L1, L2, L3,
     beta1: b[0], beta2: b[1], beta3: b[2], beta4: b[3], beta5: b[4], beta6: b[5], g,
     qd1: 0.0, qd2: 0.0, qd3: 0.0, a1: 0.0, a2: 0.0, a3: 0.0, v1: 0.0, v2: 0.0, v3: 0.0 };
@@ -129,9 +133,9 @@ function regressor(o, a, w1, w2, w3, a1, a2, a3, v1, v2, v3) {
  * response is asked at) and the records of the arms and of each generated term. */
 function manifoldRecord(cp) {
   const g = cp.g;
-  const a1 = armRecord(cp.L11, cp.L12, cp.L13, cp.b1, g);
-  const a2 = armRecord(cp.L21, cp.L22, cp.L23, cp.b2, g);
-  const m = { x: 0.0, theta: 0.0, xd: 0.0, thd: 0.0, y: 1.0, yd: 0.0, m0: cp.m0, I0: cp.I0, g,
+  const a1 = armRecord(cp.L11, cp.L12, cp.L13, cp.elbow1, cp.b1, g);
+  const a2 = armRecord(cp.L21, cp.L22, cp.L23, cp.elbow2, cp.b2, g);
+  const m = { t: 0.0, x: 0.0, theta: 0.0, xd: 0.0, thd: 0.0, y: 1.0, yd: 0.0, m0: cp.m0, I0: cp.I0, g,
     alpha: cp.alpha, d3: cp.d3, tau1: 0.0, tau2: 0.0, tau3: 0.0, tau4: 0.0, tau5: 0.0, tau6: 0.0,
     a1, a2, p1: null, p2: null, v: null, r1: null, r2: null, d: null, dist: null };
   m.p1 = position(undefined, a1);
@@ -144,9 +148,11 @@ function manifoldRecord(cp) {
   return m;
 }
 
-/** The plant at the manifold state (x, theta, xd, thd) up to the torque, with the disturbances
- * at time t (manifold_plant.manifold_terms), into m (of manifoldRecord): the manifold status. */
-function manifoldTerms(m, x, theta, xd, thd, t, dc, cp) {
+/** The plant at the manifold state z[0..3] = (x, theta, xd, thd) up to the torque, with the
+ * disturbances at time m.t (manifold_plant.manifold_terms), into m (of manifoldRecord): the
+ * manifold status. */
+function manifoldTerms(m, z, dc, cp) {
+  const x = z[0], theta = z[1], xd = z[2], thd = z[3];
   const d3 = cp.d3;
   let status = MANIFOLD_OK;
   let y = 1.0;
@@ -158,8 +164,10 @@ function manifoldTerms(m, x, theta, xd, thd, t, dc, cp) {
   const ce = Math.cos(theta);
   const se = Math.sin(theta);
   const { a1, a2, p1, p2, v, r1, r2, d, dist } = m;
-  const st1 = armAtoms(a1, x + cp.d1, y, ce, se, cp.L11, cp.L12, cp.L13, cp.elbow1);
-  const st2 = armAtoms(a2, cp.d2 - x, y, ce, -se, cp.L21, cp.L22, cp.L23, cp.elbow2);
+  a1.xe = x + cp.d1; a1.ye = y; a1.ce = ce; a1.se = se;
+  a2.xe = cp.d2 - x; a2.ye = y; a2.ce = ce; a2.se = -se;
+  const st1 = armAtoms(a1);
+  const st2 = armAtoms(a2);
   if (status === MANIFOLD_OK) {
     if (st1 === 1) status = MANIFOLD_ROBOT1_OUT_OF_REACH;
     else if (st2 === 1) status = MANIFOLD_ROBOT2_OUT_OF_REACH;
@@ -176,7 +184,7 @@ function manifoldTerms(m, x, theta, xd, thd, t, dc, cp) {
   m.yd = v.yd;
   rates(r1, a1, v.qd11, v.qd12, v.qd13);
   rates(r2, a2, v.qd21, v.qd22, v.qd23);
-  disturbanceAt(dist, t, dc);
+  disturbanceAt(dist, m.t, dc);
   G.manifold_dynamics_terms(m, p1, p2, r1, r2, v, dist, d);
   return status;
 }
@@ -243,7 +251,8 @@ function desiredMotion(ref, t, traj, d3) {
 const desiredNormalForce = (t, traj) =>
   traj[TRAJ_FN_MEAN] + traj[TRAJ_FN_AMP] * Math.sin(traj[TRAJ_FN_OMEGA] * t);
 
-function ratesInto(dz, o, t, z, m, r, tau, cp, traj) {
+/** The rates of z at the plant m (at its time m.t) under tau, into dz[o..o + 7]. */
+function ratesInto(dz, o, z, m, r, tau, traj) {
   response(r, m, tau);
   dz[o] = z[2];
   dz[o + 1] = z[3];
@@ -252,7 +261,7 @@ function ratesInto(dz, o, t, z, m, r, tau, cp, traj) {
   dz[o + 4] = r.fx;
   dz[o + 5] = r.fy;
   dz[o + 6] = r.mz;
-  dz[o + 7] = r.fn - desiredNormalForce(t, traj);
+  dz[o + 7] = r.fn - desiredNormalForce(m.t, traj);
 }
 
 /** RK4 over [t, t + Ts] with tau held; ks[0..7] holds the rate at (t, z) (period._rk4_interval);
@@ -266,9 +275,9 @@ function rk4Interval(t, Ts, substeps, z, zs, ks, m, r, tau, cp, dc, traj) {
       if (i === 0 && j === 0) continue;
       const ch = (i === 0 ? 0.0 : i < 3 ? 0.5 : 1.0) * h;
       for (let e = 0; e < 8; e++) zs[e] = i === 0 ? z[e] : z[e] + ch * ks[8 * (i - 1) + e];
-      const ts = tj + ch;
-      const st = manifoldTerms(m, zs[0], zs[1], zs[2], zs[3], ts, dc, cp);
-      if (st === MANIFOLD_OK) ratesInto(ks, 8 * i, ts, zs, m, r, tau, cp, traj);
+      m.t = tj + ch;
+      const st = manifoldTerms(m, zs, dc, cp);
+      if (st === MANIFOLD_OK) ratesInto(ks, 8 * i, zs, m, r, tau, traj);
       else for (let e = 0; e < 8; e++) ks[8 * i + e] = 0.0;
       status = Math.max(status, st);
     }
@@ -568,7 +577,8 @@ export function simulate(input) {
   let tEnd = 0.0;
   for (let k = 0; k < n; k++) {
     const t = k * Ts;
-    const st = manifoldTerms(m, z[0], z[1], z[2], z[3], tEnd, dc, cp);
+    m.t = tEnd;
+    const st = manifoldTerms(m, z, dc, cp);
     if (st !== MANIFOLD_OK) return done(k, manifoldStop(st));
     if (k > 0) {  // the force the sensor reads at t_k: the plant's under the previous torque
       response(r, m, tau);
@@ -598,7 +608,8 @@ export function simulate(input) {
     writeRow(out, k, t, q, qd, s, tau, z, rpD, fMeas, fD, cp, h1, h2);
     for (let j = 0; j < W; j++) if (!Number.isFinite(out[W * k + j])) return done(k + 1, STOP_NONFINITE);
     if (k === n - 1) return done(n, STOP_COMPLETED);
-    ratesInto(ks, 0, t, z, m, rStage, tau, cp, traj);
+    m.t = t;
+    ratesInto(ks, 0, z, m, rStage, tau, traj);
     const st2 = rk4Interval(t, Ts, substeps, z, zs, ks, mStage, rStage, tau, cp, dc, traj);
     if (st2 !== MANIFOLD_OK) return done(k + 1, manifoldStop(st2));
     for (let i = 0; i < 8; i++) if (!Number.isFinite(z[i])) return done(k + 1, STOP_NONFINITE);
@@ -621,10 +632,12 @@ export function manifoldConfiguration(x, theta, inp) {
   const q = new Float64Array(6);
   if (!(Math.abs(x) < d3)) return { q, status: MANIFOLD_OFF_CIRCLE };
   const y = Math.sqrt(d3 * d3 - x * x), ce = Math.cos(theta), se = Math.sin(theta);
-  const a1 = armRecord(L[0], L[1], L[2], [0, 0, 0, 0, 0, 0], 0.0);
-  const a2 = armRecord(L[3], L[4], L[5], [0, 0, 0, 0, 0, 0], 0.0);
-  const st1 = armAtoms(a1, x + g[GEOM_D1], y, ce, se, L[0], L[1], L[2], inp.elbow[0]);
-  const st2 = armAtoms(a2, g[GEOM_D2] - x, y, ce, -se, L[3], L[4], L[5], inp.elbow[1]);
+  const a1 = armRecord(L[0], L[1], L[2], inp.elbow[0], [0, 0, 0, 0, 0, 0], 0.0);
+  const a2 = armRecord(L[3], L[4], L[5], inp.elbow[1], [0, 0, 0, 0, 0, 0], 0.0);
+  a1.xe = x + g[GEOM_D1]; a1.ye = y; a1.ce = ce; a1.se = se;
+  a2.xe = g[GEOM_D2] - x; a2.ye = y; a2.ce = ce; a2.se = -se;
+  const st1 = armAtoms(a1);
+  const st2 = armAtoms(a2);
   if (st1 === 1) return { q, status: MANIFOLD_ROBOT1_OUT_OF_REACH };
   if (st2 === 1) return { q, status: MANIFOLD_ROBOT2_OUT_OF_REACH };
   armAngles(a1, theta, q, 0);
