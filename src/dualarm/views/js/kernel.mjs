@@ -388,7 +388,7 @@ function chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, y1, y2) {
 function controllerWork(m) {
   const f = (n) => new Float64Array(n);
   const y = (a) => regressor(undefined, a, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  return { rdEq: f(6), rddEq: f(6), qdEq: f(6), qddEq: f(6), tmp: f(6), Y: f(84), Yr: f(84),
+  return { rdEq: f(6), rddEq: f(6), qdEq: f(6), qddEq: f(6), tmp: f(6), Y: f(84),
     pdd: f(3), dfbar: f(6), T: f(6), y1: y(m.a1), y2: y(m.a2) };
 }
 
@@ -406,7 +406,7 @@ function controllerGains(ctrl) {
 function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
   const { q, qd, rp, rpDot, f, intEf } = meas;
   const { Jq, Jinv, Jqd, A, Ad } = kin;
-  const { rdEq, rddEq, qdEq, qddEq, tmp, Y, Yr, pdd, dfbar, T } = cw;
+  const { rdEq, rddEq, qdEq, qddEq, tmp, Y, pdd, dfbar, T } = cw;
   // (22) and (24): s, r_eq', r_eq''
   for (let i = 0; i < 4; i++) {
     s[i] = ctrl.Kf[i] * intEf[i];
@@ -431,21 +431,6 @@ function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
   for (let i = 0; i < 6; i++) tmp[i] = rddEq[i] - tmp[i];
   matVec(qddEq, Jinv, tmp);
   chainRegressorInto(Y, m, cp, A, Ad, qddEq, qdEq, pdd, cw.y1, cw.y2);
-  // Y's blocks: columns 0, 1 (the object) in every row, 2..7 (arm 1) in rows 0..2 only,
-  // 8..13 (arm 2) in rows 3..5 only; the zeros of the others add nothing to Y_r
-  for (let i = 0; i < 6; i++) {
-    for (let c = 0; c < 2; c++) {
-      let acc = 0.0;
-      for (let j = 0; j < 6; j++) acc += Jinv[6 * j + i] * Y[14 * j + c];
-      Yr[14 * i + c] = acc;
-    }
-    for (let c = 2; c < 14; c++) {
-      const j0 = c < 8 ? 0 : 3;
-      let acc = 0.0;
-      for (let j = j0; j < j0 + 3; j++) acc += Jinv[6 * j + i] * Y[14 * j + c];
-      Yr[14 * i + c] = acc;
-    }
-  }
   const robust = ctrl.code === LAW_VSC;
   if (robust) {  // delta f-bar of (25)
     for (let k = 0; k < 2; k++) {
@@ -460,13 +445,22 @@ function controllerTorque(tau, s, meas, ref, kin, ctrl, cp, cw, m) {
   const betaHat = ctrl.beta_hat, deltaBeta = ctrl.delta_beta, R = ctrl.R, Delta = ctrl.Delta;
   const sgn = ctrl.mode === SGN, eps = ctrl.eps;
   for (let i = 0; i < 6; i++) {
-    let yb = 0.0, rs = 0.0;
-    for (let j = 0; j < 14; j++) yb += Yr[14 * i + j] * betaHat[j];
+    // row i of Y_r, summed into Y_r beta_hat and |Y_r| delta_beta as it is made; Y's blocks:
+    // columns 0, 1 (the object) in every row, 2..7 (arm 1) in rows 0..2 only, 8..13 (arm 2)
+    // in rows 3..5 only (the zeros of the others add nothing)
+    let yb = 0.0, a = 0.0;
+    for (let c = 0; c < 14; c++) {
+      const j0 = c < 8 ? 0 : 3, j1 = c < 2 ? 6 : j0 + 3;
+      let yr = 0.0;
+      for (let j = j0; j < j1; j++) yr += Jinv[6 * j + i] * Y[14 * j + c];
+      yb += yr * betaHat[c];
+      a += Math.abs(yr) * deltaBeta[c];
+    }
+    let rs = 0.0;
     for (let j = 0; j < 6; j++) rs += R[6 * i + j] * s[j];
     T[i] = yb - rs;
     if (robust) {  // delta T of (25) and the switching term
-      let a = 0.0, b = 0.0;
-      for (let j = 0; j < 14; j++) a += Math.abs(Yr[14 * i + j]) * deltaBeta[j];
+      let b = 0.0;
       for (let j = 0; j < 6; j++) b += Math.abs(Jinv[6 * j + i]) * dfbar[j];
       const sw = sgn ? Math.sign(s[i]) : Math.min(1.0, Math.max(-1.0, s[i] / Delta[i]));
       T[i] = T[i] - (a + b) * sw - eps * sw;
