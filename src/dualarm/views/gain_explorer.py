@@ -305,6 +305,8 @@ def _stream_run(scenario, t_final, view, out, title, superseded, t0) -> SimResul
         tm["send"] += sent - t3
         if "first_curve" not in tm:
             tm["first_curve"] = sent - t0
+            view.flush()  # the first curves leave the kernel before the run goes on
+            tm["send"] += time.perf_counter() - sent
             _bound(out)
     if "first_curve" not in tm:  # a run of one slice: it is sent once more, complete
         view.show(stream.payload(), result, out.t_max, math.inf, title, complete=False)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import threading
 from pathlib import Path
 
 import anywidget
@@ -45,7 +46,10 @@ from dualarm.views.charts import (
     uplot_assets,
 )
 
-__all__ = ["BUCKETS", "CurveStream", "LiveDashboard", "dashboard_curves"]
+__all__ = ["BUCKETS", "CurveStream", "FLUSH_TIMEOUT", "LiveDashboard", "dashboard_curves"]
+
+#: Longest wait of :meth:`LiveDashboard.flush`, s.
+FLUSH_TIMEOUT = 0.05
 
 #: Time buckets of a run on the page; each gives its minimum and maximum (two points). A panel's
 #: plot area is about 380 px wide: at least one bucket per pixel column keeps every extreme.
@@ -170,6 +174,17 @@ class CurveStream:
         return self.curves
 
 
+def _iopub_thread():
+    """The Jupyter kernel's IOPub thread (which sends the kernel's messages to the page), or
+    None outside a kernel."""
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with ipywidgets
+        return None
+    kernel = getattr(get_ipython(), "kernel", None)
+    return getattr(kernel, "iopub_thread", None)
+
+
 class LiveDashboard(anywidget.AnyWidget):
     """The eight panels of a run, drawn by uPlot in the browser; :meth:`update` sends a run.
 
@@ -208,6 +223,27 @@ class LiveDashboard(anywidget.AnyWidget):
         run completed.
         """
         self.show(dashboard_curves(result), result, t_max, t_reach, title)
+
+    def flush(self, timeout: float = FLUSH_TIMEOUT) -> bool:
+        """Wait (at most ``timeout`` s) until the kernel has sent what this widget sent so far.
+
+        A run streamed from a thread goes on computing right after a send, holding the
+        interpreter lock most of the time, and the kernel's IOPub thread, which sends the
+        message, then waits for the lock at each of its steps: tens of milliseconds on a busy
+        machine. Waiting here leaves it the lock, as ``sys.stdout.flush()`` does in a kernel.
+
+        Returns
+        -------
+        bool
+            True when the messages are on their way; False outside a kernel, or after
+            ``timeout``.
+        """
+        io = _iopub_thread()
+        if io is None or threading.current_thread() is io.thread:
+            return False
+        sent = threading.Event()
+        io.schedule(sent.set)  # runs after the sends queued before it
+        return sent.wait(timeout)
 
     def show(
         self,

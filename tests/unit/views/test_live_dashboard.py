@@ -15,6 +15,7 @@ browser side runs in JupyterLab (tests/lab/test_explorer.py) and in the static b
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -160,3 +161,10 @@ def test_update_supersedes_a_run_in_flight(stand_in_uplot):
     out = ui.reset()  # in this thread: supersedes the run in flight, then runs the start values
     assert out is ui.last and out.ok and out.result.scenario == paper_scenario()
     assert ui.wait() is out
+
+
+def test_flush_outside_a_kernel_returns_at_once(stand_in_uplot):
+    board = LiveDashboard()
+    t0 = time.perf_counter()
+    assert board.flush(timeout=5.0) is False  # no kernel, no IOPub thread to wait for
+    assert time.perf_counter() - t0 < 1.0
