@@ -2,7 +2,8 @@
 
 The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
 needs only one core, so when a selected test asks for ``book_build`` the build starts in a
-subprocess as soon as the session starts, and the unit tests run meanwhile on the other core.
+subprocess as soon as the session starts (for the whole suite, the README's test command, even
+before the collection of the tests), and the unit tests run meanwhile on the other core.
 The build executes every chapter, once: the chapters' own tests then read the build's result
 (see :func:`pytest_collection_modifyitems`) rather than executing each chapter a second time.
 
@@ -282,13 +283,46 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         terminalreporter.write_line(f"{when}  {what}")
 
 
+_BEFORE_COLLECTION_KEY = pytest.StashKey["_Build | None"]()
+
+
+def _whole_suite(config) -> bool:
+    """The README's test command: no paths (the configured testpaths), no -k, -m or
+    --deselect, so that every test is selected, those of the built book among them."""
+    opt = config.option
+    return (
+        config.args_source == pytest.Config.ArgsSource.TESTPATHS
+        and not (opt.keyword or opt.markexpr or opt.deselect or opt.collectonly)
+        and not getattr(opt, "lf", False)
+    )
+
+
+@pytest.hookimpl(trylast=True)  # after the tmp_path plugin has made its factory
+def pytest_configure(config):
+    """For the whole suite, start the book build before the collection: the collection of the
+    suite's modules takes about a minute on one core, during which the build has the other."""
+    if _whole_suite(config) and hasattr(config, "_tmp_path_factory"):
+        config.stash[_BEFORE_COLLECTION_KEY] = _Build(config._tmp_path_factory.mktemp("book"))
+
+
+def pytest_unconfigure(config):
+    build = config.stash.get(_BEFORE_COLLECTION_KEY, None)
+    if build is not None:
+        build.stop()
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _start_book_build_early(request, tmp_path_factory):
-    """Start the build at once if any selected test needs it (see the module docstring)."""
+    """Start the build at once if any selected test needs it (see the module docstring), or
+    keep the one started before the collection."""
     build = jobs = None
     items = request.session.items
+    started = request.config.stash.get(_BEFORE_COLLECTION_KEY, None)
     if any(_needs_build(item) for item in items):
-        build = _Build(tmp_path_factory.mktemp("book"))
+        build = started or _Build(tmp_path_factory.mktemp("book"))
+    elif started is not None:  # no selected test needs it after all
+        started.stop()
+    if build is not None:
         used = set().union(*(getattr(item, "fixturenames", ()) for item in items))
         jobs = _AfterBuild(build, [n for n in JOBS if n in used], tmp_path_factory)
     request.config.stash[_BUILD_KEY] = build
