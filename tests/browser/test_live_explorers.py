@@ -7,6 +7,7 @@ printed (the median) and held under a generous ceiling."""
 
 from __future__ import annotations
 
+import os
 import statistics
 
 import numpy as np
@@ -28,9 +29,15 @@ from dualarm.views.sliders import (
 
 pytestmark = pytest.mark.browser
 
-#: Ceiling of the median release-to-redraw time of the 8 s run, ms: generous (a shared, busy
-#: machine); the figure itself is printed.
-LATENCY_CEILING_MS = 1000.0
+#: Ceiling of the median release-to-redraw time of the 8 s run, ms, while the machine is no
+#: busier than a CI run makes it (:data:`CI_LOAD`): generous (medians of 0.24-0.35 s were
+#: measured at loads of 5-9.5); the figure itself is printed.
+LATENCY_CEILING_MS = 500.0
+#: The ceiling on a busier machine, ms (medians up to 0.57 s were measured at loads of 6-10,
+#: where the worker, the page and the other processes all wait for one of the two cores).
+BUSY_CEILING_MS = 1000.0
+#: The load average (1 min, two cores) up to which :data:`LATENCY_CEILING_MS` is held.
+CI_LOAD = 4.0
 
 
 @pytest.fixture(scope="module")
@@ -148,10 +155,12 @@ def test_every_reaching_control_reruns_at_its_value(offline_page, pages):
 def _latency(page) -> dict:
     """Ten releases of K_p (15 and 15.5 in turn) on the 8 s run; the medians of the last nine."""
     page.wait_for_function(READY, timeout=120_000)
+    load = os.getloadavg()[0]
     runs = [page.evaluate(RELEASE, ["Kp", 15.5 if i % 2 else 15.0]) for i in range(10)][1:]
     assert all(r["samples"] == 8001 and r["disabled"] == 0 for r in runs)
     keys = ("ms", "runMs", "waitMs", "curvesMs", "setMs", "paintMs")
     out = {k: statistics.median(r[k] for r in runs) for k in keys}
+    out["load"] = max(load, os.getloadavg()[0])  # the higher of before and after the releases
     out["min"], out["max"] = min(r["ms"] for r in runs), max(r["ms"] for r in runs)
     return out
 
@@ -159,10 +168,11 @@ def _latency(page) -> dict:
 def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
     """Chapter 09's explorer at the paper's 8 s run: the median time from a slider's release to
     the frame after the redrawn dashboard, printed with its parts (the worker's run, the answer,
-    the curves, the panels' data set, their canvases drawn), and held under LATENCY_CEILING_MS
-    in a Chromium that draws its canvases on the CPU, as a reader's browser draws them on its
-    GPU; the figure with the suite's SwiftShader GL (a GPU emulated in software: slower than
-    the CPU rasteriser) is printed beside it."""
+    the curves, the panels' data set, their canvases drawn) and the machine's load, and held
+    under LATENCY_CEILING_MS (BUSY_CEILING_MS above CI_LOAD) in a Chromium that draws its
+    canvases on the CPU, as a reader's browser draws them on its GPU; the figure with the
+    suite's SwiftShader GL (a GPU emulated in software: slower than the CPU rasteriser) is
+    printed beside it."""
     from tests.chromium import CHROMIUM, CHROMIUM_ARGS, open_offline_page
 
     with offline_page(pages["gain"]) as page:
@@ -178,7 +188,9 @@ def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
         cpu.close()
     for name, m in (("canvas on the CPU", direct), ("canvas on SwiftShader GL", emulated)):
         print(f"\nrelease to redrawn dashboard, 8 s run, {name}: median {m['ms']:.0f} ms (min "
-              f"{m['min']:.0f}, max {m['max']:.0f}); worker's run {m['runMs']:.0f} ms, answer at "
-              f"{m['waitMs']:.0f} ms, curves {m['curvesMs']:.0f} ms, panels' data set at "
-              f"{m['setMs']:.0f} ms, drawn at {m['paintMs']:.0f} ms")  # fmt: skip
-    assert direct["ms"] < LATENCY_CEILING_MS
+              f"{m['min']:.0f}, max {m['max']:.0f}; load {m['load']:.1f}); worker's run "
+              f"{m['runMs']:.0f} ms, answer at {m['waitMs']:.0f} ms, curves {m['curvesMs']:.0f} "
+              f"ms, panels' data set at {m['setMs']:.0f} ms, drawn at {m['paintMs']:.0f} "
+              "ms")  # fmt: skip
+    limit = LATENCY_CEILING_MS if direct["load"] <= CI_LOAD else BUSY_CEILING_MS
+    assert direct["ms"] < limit, f"median {direct['ms']:.0f} ms at a load of {direct['load']:.1f}"
