@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from dualarm import paper_scenario, simulate
 from dualarm.views import charts
@@ -81,6 +83,41 @@ def test_minmax_decimate_keeps_each_buckets_extremes_in_order():
             assert list(out[2 * b : 2 * b + 2, c]) == want
     tt = charts.decimated_time(edges)
     assert np.all(np.diff(tt) > 0) and tt[0] == 0.0 and tt[1] == pytest.approx(0.0525)
+
+
+def _decimated_bucket_by_bucket(t, y, edges):
+    """Each bucket's extremes, in the order they occur, one bucket and one curve at a time
+    (the first of equal extremes, nan for a bucket without samples)."""
+    out = np.full((2 * (len(edges) - 1), y.shape[1]), np.nan)
+    for b in range(len(edges) - 1):
+        last = b == len(edges) - 2
+        inside = (t >= edges[b]) & ((t <= edges[b + 1]) if last else (t < edges[b + 1]))
+        for c in range(y.shape[1]):
+            seg = list(y[inside, c])
+            if seg:
+                lo, hi = seg.index(min(seg)), seg.index(max(seg))
+                out[2 * b : 2 * b + 2, c] = [seg[lo], seg[hi]] if lo <= hi else [seg[hi], seg[lo]]
+    return out
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    n=st.integers(1, 80),
+    curves=st.integers(1, 3),
+    buckets=st.integers(1, 25),
+    seed=st.integers(0, 2**32 - 1),
+    ties=st.booleans(),
+    span=st.sampled_from([(0.0, 1.0), (-0.2, 1.0), (0.0, 1.3), (0.3, 0.6)]),
+)
+def test_minmax_decimate_equals_a_bucket_by_bucket_reference(n, curves, buckets, seed, ties, span):
+    rng = np.random.default_rng(seed)
+    t = np.sort(rng.uniform(0.0, 1.0, n))
+    # small integers repeat: the first of equal extremes is the one kept
+    y = rng.integers(-2, 3, (n, curves)).astype(float) if ties else rng.normal(size=(n, curves))
+    edges = np.linspace(*span, buckets + 1)
+    np.testing.assert_array_equal(
+        charts.minmax_decimate(t, y, edges), _decimated_bucket_by_bucket(t, y, edges)
+    )
 
 
 def test_encode_curves_decodes_within_a_quantum_of_each_row():
