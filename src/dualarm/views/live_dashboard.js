@@ -44,11 +44,12 @@ function render({ model, el }) {
     root.dataset.received = String(received);
     root.dataset.drawMs = String(performance.now() - t0);
     // uPlot paints its canvases in microtasks that set() queued: these run after them. When
-    // the first curves of this run were painted and the frame that shows them began, and when
-    // the complete run was painted (performance.now, ms).
+    // the first curves of this run were painted, when the frame that shows them ran its
+    // callbacks (its own time stamp can be older than the paint), and when the complete run
+    // was painted (performance.now, ms).
     if (newRun) {
       queueMicrotask(() => { root.dataset.firstDrawn = String(performance.now()); });
-      requestAnimationFrame((ts) => { root.dataset.firstFrame = String(ts); });
+      requestAnimationFrame(() => { root.dataset.firstFrame = String(performance.now()); });
     }
     if (m.complete !== false) {
       queueMicrotask(() => { root.dataset.completeDrawn = String(performance.now()); });
