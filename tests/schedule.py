@@ -2,7 +2,8 @@
 
 The book build (``jupyter-book build . -W -n --keep-going``) is the slowest step of the suite and
 needs only one core, so when a selected test asks for ``book_build`` the build starts in a
-subprocess as soon as the session starts, and the unit tests run meanwhile on the other core.
+subprocess as soon as the session starts (for the whole suite, the README's test command, even
+before the collection of the tests), and the unit tests run meanwhile on the other core.
 The build executes every chapter, once: the chapters' own tests then read the build's result
 (see :func:`pytest_collection_modifyitems`) rather than executing each chapter a second time.
 
@@ -11,6 +12,11 @@ PDF sample, the JupyterLab release) is declared where its tests are, in ``tests/
 ``tests/browser/`` and ``tests/lab/``, with :func:`background`: each such job becomes a session
 fixture, and when the session builds the book the jobs that its selected tests use run one after
 the other in a thread of their own once the build is done, while the unit tests still run.
+
+A session that builds the book ends its report with this schedule as it ran: when the build and
+each background job started and ended, and when the main thread reached the tests of the built
+book and those of the background jobs (:func:`pytest_terminal_summary`), so that the log of a
+run shows which of the two threads held the end of the session.
 """
 
 from __future__ import annotations
@@ -30,6 +36,8 @@ import pytest
 from tests import ROOT
 
 BUILD_TIMEOUT = 3600.0  # seconds for the whole book build
+#: The session's clock: the schedule's report (:func:`pytest_terminal_summary`) counts from it.
+T0 = time.monotonic()
 #: The build's own test: run first among the tests that wait for the build.
 BUILD_TEST = ROOT / "tests" / "book" / "test_build.py"
 
@@ -65,6 +73,8 @@ class _Build:
                 build_command(output), cwd=ROOT, stdout=log, stderr=subprocess.STDOUT
             )
         self._result: BookBuild | None = None
+        #: (start, end) of the build, seconds since :data:`T0`, once it is done.
+        self.span: tuple[float, float] | None = None
         self._lock = threading.Lock()  # the jobs after the build wait for it in their thread
 
     def result(self) -> BookBuild:
@@ -80,6 +90,7 @@ class _Build:
                 rc = -1
             log = self.logfile.read_text(errors="replace")
             self._result = BookBuild(rc, log, self.output / "_build" / "html", self.elapsed())
+            self.span = (self.t0 - T0, time.monotonic() - T0)
         return self._result
 
     def elapsed(self) -> float:
@@ -145,20 +156,25 @@ class _AfterBuild:
         from concurrent.futures import ThreadPoolExecutor
 
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="after-build")
+        #: {job name: (start, end)}, seconds since :data:`T0`, of the jobs that ran.
+        self.spans: dict[str, tuple[float, float]] = {}
         self._futures = {
             name: self._pool.submit(self._run, build, name, tmp_path_factory.mktemp(name))
             for name in names
         }
 
-    @staticmethod
-    def _run(build: _Build, name: str, tmp: Path):
+    def _run(self, build: _Build, name: str, tmp: Path):
         result = build.result()
         job = JOBS[name]
-        if not job.needs_build:
-            return job.run(None, tmp)
-        if not (result.html / "index.html").exists():
-            raise RuntimeError(f"{name}: the book build left no index.html")
-        return job.run(result.html, tmp)
+        start = time.monotonic() - T0
+        try:
+            if not job.needs_build:
+                return job.run(None, tmp)
+            if not (result.html / "index.html").exists():
+                raise RuntimeError(f"{name}: the book build left no index.html")
+            return job.run(result.html, tmp)
+        finally:
+            self.spans[name] = (start, time.monotonic() - T0)
 
     def __contains__(self, name: str) -> bool:
         return name in self._futures
@@ -230,15 +246,83 @@ def pytest_collection_modifyitems(session, config, items):
         )
     )
     items[:] = [i for i, flag in zip(items, is_late, strict=True) if not flag] + late
+    waiting = [i for i in late if _uses_after_build(i)]
+    _MILESTONES.clear()
+    if late:
+        _MILESTONES[late[0].nodeid] = "the tests of the built book start (main thread)"
+    if waiting:
+        _MILESTONES[waiting[0].nodeid] = "the tests of the background jobs start (main thread)"
+
+
+#: {node id: what its start marks} of the first tests of the late groups, and, once they have
+#: started, {what: seconds since T0} in :data:`_REACHED`.
+_MILESTONES: dict[str, str] = {}
+_REACHED: dict[str, float] = {}
+
+
+def pytest_runtest_logstart(nodeid, location):
+    if nodeid in _MILESTONES:
+        _REACHED.setdefault(_MILESTONES[nodeid], time.monotonic() - T0)
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """When the session built the book: when the build, each background job and the late groups
+    of tests ran, in seconds since the plugin was loaded, so that a log shows the critical path."""
+    build = config.stash.get(_BUILD_KEY, None)
+    if build is None:
+        return
+    jobs = config.stash.get(_AFTER_KEY, None)
+    rows = [("the book build", *build.span)] if build.span else []
+    spans = jobs.spans if jobs is not None else {}
+    rows += [(f"background job {name}", *span) for name, span in spans.items()]
+    rows += [(what, at, None) for what, at in _REACHED.items()]
+    rows.append(("the session ends", time.monotonic() - T0, None))
+    terminalreporter.write_sep("=", "schedule (s since the session started)")
+    for what, start, end in sorted(rows, key=lambda r: r[1]):
+        when = f"{start:7.0f}" + (f" - {end:7.0f} ({end - start:.0f} s)" if end is not None else "")
+        terminalreporter.write_line(f"{when}  {what}")
+
+
+_BEFORE_COLLECTION_KEY = pytest.StashKey["_Build | None"]()
+
+
+def _whole_suite(config) -> bool:
+    """The README's test command: no paths (the configured testpaths), no -k, -m or
+    --deselect, so that every test is selected, those of the built book among them."""
+    opt = config.option
+    return (
+        config.args_source == pytest.Config.ArgsSource.TESTPATHS
+        and not (opt.keyword or opt.markexpr or opt.deselect or opt.collectonly)
+        and not getattr(opt, "lf", False)
+    )
+
+
+@pytest.hookimpl(trylast=True)  # after the tmp_path plugin has made its factory
+def pytest_configure(config):
+    """For the whole suite, start the book build before the collection: the collection of the
+    suite's modules takes about a minute on one core, during which the build has the other."""
+    if _whole_suite(config) and hasattr(config, "_tmp_path_factory"):
+        config.stash[_BEFORE_COLLECTION_KEY] = _Build(config._tmp_path_factory.mktemp("book"))
+
+
+def pytest_unconfigure(config):
+    build = config.stash.get(_BEFORE_COLLECTION_KEY, None)
+    if build is not None:
+        build.stop()
 
 
 @pytest.fixture(scope="session", autouse=True)
 def _start_book_build_early(request, tmp_path_factory):
-    """Start the build at once if any selected test needs it (see the module docstring)."""
+    """Start the build at once if any selected test needs it (see the module docstring), or
+    keep the one started before the collection."""
     build = jobs = None
     items = request.session.items
+    started = request.config.stash.get(_BEFORE_COLLECTION_KEY, None)
     if any(_needs_build(item) for item in items):
-        build = _Build(tmp_path_factory.mktemp("book"))
+        build = started or _Build(tmp_path_factory.mktemp("book"))
+    elif started is not None:  # no selected test needs it after all
+        started.stop()
+    if build is not None:
         used = set().union(*(getattr(item, "fixturenames", ()) for item in items))
         jobs = _AfterBuild(build, [n for n in JOBS if n in used], tmp_path_factory)
     request.config.stash[_BUILD_KEY] = build
