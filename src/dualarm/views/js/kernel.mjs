@@ -659,9 +659,13 @@ export function reducedInertia(inp) {
   const M = f64(36), MJ = f64(36), H = f64(36), Mk = f64(9);
   const M0 = [cp.m0, cp.m0, cp.I0];
   const answer = { H, status: MANIFOLD_OK };
+  const rest = f64(4); // the manifold state (x, theta) at rest
   return function at(x, theta) {
     H.fill(0.0);
-    answer.status = manifoldTerms(m, x, theta, 0.0, 0.0, 0.0, dc, cp);
+    rest[0] = x;
+    rest[1] = theta;
+    m.t = 0.0;
+    answer.status = manifoldTerms(m, rest, dc, cp);
     if (answer.status !== MANIFOLD_OK) return answer;
     jacobianRate(j1, m.a1, 0.0, 0.0, 0.0);
     jacobianRate(j2, m.a2, 0.0, 0.0, 0.0);
