@@ -25,6 +25,7 @@ import contextlib
 import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -297,18 +298,21 @@ def _whole_suite(config) -> bool:
     )
 
 
-@pytest.hookimpl(trylast=True)  # after the tmp_path plugin has made its factory
+@pytest.hookimpl(trylast=True)  # after the other plugins have configured the session
 def pytest_configure(config):
     """For the whole suite, start the book build before the collection: the collection of the
     suite's modules takes about a minute on one core, during which the build has the other."""
-    if _whole_suite(config) and hasattr(config, "_tmp_path_factory"):
-        config.stash[_BEFORE_COLLECTION_KEY] = _Build(config._tmp_path_factory.mktemp("book"))
+    if _whole_suite(config):
+        # the session's tmp_path_factory exists only once the session starts: a folder of its own
+        output = Path(tempfile.mkdtemp(prefix="dualarm-book-"))
+        config.stash[_BEFORE_COLLECTION_KEY] = _Build(output)
 
 
 def pytest_unconfigure(config):
     build = config.stash.get(_BEFORE_COLLECTION_KEY, None)
     if build is not None:
         build.stop()
+        shutil.rmtree(build.output, ignore_errors=True)
 
 
 @pytest.fixture(scope="session", autouse=True)
