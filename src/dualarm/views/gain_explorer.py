@@ -162,7 +162,7 @@ def explorer_update(
         :class:`~dualarm.views.live_dashboard.LiveDashboard` draws in the browser, so the output
         then has no figure and no PNG. The live dashboard gets the run as it grows: the
         curves after the first slice of the compiled loop (:func:`dualarm.sim.loop.run_in_slices`)
-        and then at most every :data:`SEND_INTERVAL`, decimated by a
+        and then at most every ``SEND_INTERVAL`` (0.1 s), decimated by a
         :class:`~dualarm.views.live_dashboard.CurveStream`, so that the page starts drawing the
         new run after its first slice and completes it like a scope trace.
     title : str
