@@ -136,6 +136,9 @@ def test_replay_plays_scrubs_and_closes(server, result):
         rep.playing.value = True
         time.sleep(0.6)
         rep.playing.value = False
+        # a step the playback thread began before the pause still lands (one frame, 1/fps);
+        # a reader's scrub comes later than that
+        time.sleep(3.0 / rep.fps)
         assert rep.time.value > 0.1
         rep.time.value = 0.5  # scrub
         k = int(np.searchsorted(result.t, 0.5))
