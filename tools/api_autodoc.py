@@ -13,6 +13,13 @@
   (numpy, sympy: there is no inventory offline) stays text instead of a broken reference.
 * A named tuple's fields are documented once, by the Attributes section of its docstring, not
   a second time as autodoc's "Alias for field number N".
+* The API pages run autodoc inside ``{eval-rst}`` blocks, which myst-parser parses into a
+  scratch document and then moves into the page (executablebooks/MyST-Parser#953): every node
+  it made still names the scratch document as its own, and through that document's settings
+  the whole build environment. Pickled with the page, that made each API page's doctree a copy
+  of the environment (2-6 MB, unpickled again each time Sphinx reads the doctree: numbering
+  the figures, resolving a numbered reference). :func:`adopt_eval_rst_nodes` gives those
+  nodes the page's document.
 
 The pages' stylesheet (``tools/static/dualarm.css``: long signatures, docstring code blocks and
 the equation map's cells wrap) is added by ``tools/book_pages.py``.
@@ -138,10 +145,18 @@ def escape_bars(app, what, name, obj, options, lines) -> None:
         )
 
 
+def adopt_eval_rst_nodes(app: Sphinx, doctree: nodes.document) -> None:
+    """``doctree-read``: every node of the page belongs to the page's document (module doc)."""
+    for node in doctree.findall():
+        if node.document is not doctree:
+            node.document = doctree
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     app.setup_extension("sphinx.ext.autodoc")
     app.add_autodocumenter(KernelDocumenter)
     app.connect("missing-reference", resolve_short_reference)
     app.connect("autodoc-skip-member", skip_namedtuple_aliases)
     app.connect("autodoc-process-docstring", escape_bars)
+    app.connect("doctree-read", adopt_eval_rst_nodes)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
