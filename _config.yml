@@ -96,6 +96,9 @@ sphinx:
     # tools/downloads.py: every chapter as a notebook (.ipynb) and the whole source as a zip,
     # written into the HTML book (no network); {dualarm-downloads} lists them on the start page.
     downloads: tools/
+    # tools/sidebar_toc.py: the navigation sidebar from the pages' titles, without first
+    # copying every page's whole table of contents (the same sidebar, made faster).
+    sidebar_toc: tools/
   config:
     # Jupyter Book's default list, minus sphinx_thebe (it injects its configuration twice,
     # a console error) and intersphinx (it would fetch inventories from the network), plus
@@ -127,6 +130,7 @@ sphinx:
       - chapter_cache
       - book_pages
       - downloads
+      - sidebar_toc
     # The paper's numbers are in the titles (":nonumber:" on every block), so the title reads
     # "Property 5 (...)" rather than "Property (5 ...)"; see CONTRIBUTING.md.
     proof_title_format: "%t"
