@@ -6,6 +6,13 @@ Markdown, so what the edition leaves out does not depend on execution, and the b
 under a minute instead of the full build's minutes. The normal edition is the session's own book
 build (``built_html``): it must have every solution, collapsed, so that the student check cannot
 pass on a build that lost its solutions for another reason.
+
+The student build leaves out the API reference (``book/api/``, and viewcode's source pages),
+which is about half of its work. Every other page of the book is built and checked, and an API
+page cannot show a solution: a solution reaches a page only through a ``{solution}`` directive
+or a code cell tagged ``solution`` (``tools/student_edition.py`` removes both, from every page
+alike), and :func:`test_the_api_reference_has_no_solution_to_hide` checks that the API pages'
+sources and the docstrings they are generated from hold neither.
 """
 
 from __future__ import annotations
@@ -21,6 +28,8 @@ from tests.chromium import serve
 pytestmark = [pytest.mark.book, pytest.mark.timeout(1200)]
 
 _EXERCISE_LABEL = re.compile(r"^:label: (ex-[\w-]+)", re.M)
+#: A solution in MyST (``{solution}``), in reStructuredText (``.. solution::``), or a cell's tag.
+_ANY_SOLUTION = re.compile(r"\{solution\}|\.\.\s+solution::|tags:.*\bsolution\b")
 _SOLUTION = re.compile(r"^````\{solution\} (ex-[\w-]+)", re.M)
 
 
@@ -47,6 +56,20 @@ def test_every_exercise_has_a_solution():
         text = md.read_text(encoding="utf-8")
         for block in re.findall(r"````\{solution\}[^\n]*\n([^\n]*)", text):
             assert block == ":class: dropdown", f"{md.name}: a solution that is not collapsible"
+
+
+def test_the_api_reference_has_no_solution_to_hide():
+    """The API pages, left out of the student build, are made from these sources only."""
+    sources = sorted((ROOT / "book" / "api").glob("*.md"))
+    sources += sorted((ROOT / "src" / "dualarm").rglob("*.py"))
+    assert len(sources) > 20
+    found = [p for p in sources if _ANY_SOLUTION.search(p.read_text(encoding="utf-8"))]
+    assert found == []
+    # the pattern finds what it must in the chapters
+    assert all(
+        _ANY_SOLUTION.search((ROOT / "book" / f"{stem}.md").read_text())
+        for stem in _chapter_labels(_SOLUTION)
+    )
 
 
 def test_normal_edition_has_the_solutions(built_html):
