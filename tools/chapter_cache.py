@@ -23,7 +23,10 @@ Before Sphinx reads the pages, the chapters that miss the cache are executed in
 :data:`WORKERS` threads (each chapter in a kernel of its own, in its own folder), longest first
 by the cache's record of their last execution (or, for a chapter never executed, by
 :func:`expected_cost`), and their executed notebooks are put in the cache;
-myst-nb then finds them there. A chapter whose execution fails is left out of the cache, and
+myst-nb then finds them there. When two or more chapters are to be executed, the compiled
+kernels they need that the compile cache lacks are compiled first, once, over the cores
+(:func:`precompile`): two chapter kernels starting cold would each compile the same entry
+points side by side. A chapter whose execution fails is left out of the cache, and
 myst-nb reports the failure as usual (a warning, which ``-W`` makes an error, and the
 traceback in ``_build/html/reports/``), without executing it a second time. The log says
 ``<chapter>: Executed notebook in <s> seconds`` for every chapter executed, as myst-nb does, and
@@ -36,6 +39,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -146,6 +150,23 @@ def expected_cost(nb) -> int:
     together)."""
     code = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
     return 10 * len(HEAVY_CALLS.findall(code)) + code.count("simulate")
+
+
+def precompile(workers: int = WORKERS) -> None:
+    """``python -m dualarm precompile --jobs workers`` in the build's Python: the entry points
+    the chapters use whose compile group is not in the compile cache yet, each compiled once,
+    in ``workers`` processes at once (it returns at once when the cache has them all). Its
+    report goes to the log; a failure is logged and left to the chapters, which then compile
+    what they need themselves."""
+    t0 = time.monotonic()
+    cmd = [sys.executable, "-m", "dualarm", "precompile", "--jobs", str(workers)]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    for line in (done.stdout + done.stderr).splitlines():
+        if line.strip():
+            logger.info(f"[chapter_cache] {line}")
+    if done.returncode != 0:
+        logger.info(f"[chapter_cache] precompile failed (status {done.returncode})")
+    logger.info(f"[chapter_cache] precompile: {time.monotonic() - t0:.1f} s")
 
 
 def with_inputs(text: str, digest: str) -> str:
@@ -259,6 +280,8 @@ def _on_env_before_read_docs(app, env, docnames: list[str]) -> None:
         f"[chapter_cache] executing {len(jobs)} chapters, {WORKERS} at a time: "
         + ", ".join(d for d, _, _ in jobs)
     )
+    if len(jobs) >= WORKERS:
+        precompile()
     cfg = env.mystnb_config
 
     def run(job):

@@ -6,7 +6,12 @@ Commands (:data:`COMMANDS`):
   first call and caches it on disk (:data:`dualarm.base.jit.CACHE_DIR`); after an install or an
   edit of a kernel module the book's first cells would otherwise wait one to two minutes each
   time an entry point is first met. The step calls each entry point once with small inputs, in
-  turn, with a progress bar.
+  turn, with a progress bar. The steps come in groups (:class:`Step`) that share compiled
+  callees; a group once compiled with this cache is marked done and skipped afterwards.
+  ``--jobs N`` compiles the groups not done yet in N processes at once (disjoint groups, so no
+  kernel is compiled twice); the book build runs ``precompile --jobs 2`` before it executes
+  its chapters (``tools/chapter_cache.py``), so that its two chapter kernels do not compile the
+  same kernels side by side. ``--part I/N`` is one of those processes.
 * ``montecarlo``: the book's batch studies, the measured reaching time against t_max (26) on
   a grid of lambda_min(R) x eps and the Monte Carlo of the box precision
   (:mod:`dualarm.studies.montecarlo`), printed as a report. ``--quick`` runs the short variant
@@ -20,9 +25,11 @@ one function ``command(argv) -> int`` in :data:`COMMANDS`, with its one-line hel
 from __future__ import annotations
 
 import argparse
+import subprocess
 import sys
 import time
 from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 
@@ -31,16 +38,43 @@ from dualarm.base import validate as _validate
 __all__ = [
     "COMMANDS",
     "main",
+    "Step",
     "precompile_steps",
+    "precompile_parts",
+    "missing_steps",
     "precompile",
+    "precompile_jobs",
     "precompile_command",
     "montecarlo_command",
     "progress_line",
 ]
 
 
-def precompile_steps() -> list[tuple[str, Callable[[], object]]]:
-    """(what, call) of every compiled entry point the book uses, the longest first."""
+class Step(NamedTuple):
+    """One step of ``python -m dualarm precompile``.
+
+    Attributes
+    ----------
+    what : str
+        What it compiles, for the progress bar.
+    call : callable
+        Calls the entry points once with small inputs.
+    group : str
+        The steps of one group share compiled callees (the batch kernel calls the single run's
+        loop), so one process compiles them all, in order; different groups share none.
+    weight : float
+        The step's compile time (CPU-s measured on the book's 2-core build machine, from an
+        empty cache); it only balances the parts of :func:`precompile_parts`.
+    """
+
+    what: str
+    call: Callable[[], object]
+    group: str
+    weight: float
+
+
+def precompile_steps() -> list[Step]:
+    """The :class:`Step` of every compiled entry point the book uses, the longest first."""
     import numpy as np
 
     from dualarm.model import closed_chain, reduced
@@ -62,27 +96,66 @@ def precompile_steps() -> list[tuple[str, Callable[[], object]]]:
     wc = WallCase()
     wq, wqd = wall_model.manifold_state(wc.arm, wc.wall, 0.0)
     return [
-        ("the closed loop of Section IV (simulate)", lambda: simulate(sc, 0.01)),
-        ("the batch of runs over the cores (simulate_batch)",
-         lambda: simulate_batch([sc, sc], 0.01)),
-        ("the manifold state and the KKT plant (12)-(14)",
-         lambda: constrained_accelerations(q, qd, z6, z6, beta, L, geom)),
-        ("one arm: (34), the regressor (6), the inverse kinematics",
-         lambda: (arm_dynamics(q[:3], qd[:3], beta[2:8], L[0], 9.8),
-                  arm_regressor(q[:3], qd[:3], z6[:3], z6[:3], L[0], 9.8),
-                  inverse_kinematics(np.array([0.5, 0.6, 0.0]), L[0]))),
-        ("the chain (13)-(16) and the reduced model (17)-(21)",
-         lambda: (closed_chain.chain_dynamics(q, qd, beta, L, geom),
-                  closed_chain.constraint_jacobian(q, L, geom),
-                  reduced.reduced_dynamics(q, qd, beta, L, geom),
-                  reduced.joint_kinematics(q, qd, L, geom))),
-        ("the bounds of Properties 1, 4, 7 and the path states",
-         lambda: (inertia_bounds(sc, path_states(sc, np.linspace(0.0, 0.1, 3)).q),
-                  arm_inertia_bounds(beta[2:8], L[0], n=5))),
-        ("the wall problem's loop and plant (simulate_wall)",
-         lambda: (simulate_wall(wc, 0.01),
-                  wall_model.constrained_dynamics(wc.arm, wc.wall, wq, wqd, np.zeros(2)))),
+        Step("the closed loop of Section IV (simulate)", lambda: simulate(sc, 0.01),
+             "loop", 52.0),
+        Step("the batch of runs over the cores (simulate_batch)",
+             lambda: simulate_batch([sc, sc], 0.01), "loop", 19.0),
+        Step("the manifold state and the KKT plant (12)-(14)",
+             lambda: constrained_accelerations(q, qd, z6, z6, beta, L, geom), "model", 30.0),
+        Step("one arm: (34), the regressor (6), the inverse kinematics",
+             lambda: (arm_dynamics(q[:3], qd[:3], beta[2:8], L[0], 9.8),
+                      arm_regressor(q[:3], qd[:3], z6[:3], z6[:3], L[0], 9.8),
+                      inverse_kinematics(np.array([0.5, 0.6, 0.0]), L[0])), "model", 3.0),
+        Step("the chain (13)-(16) and the reduced model (17)-(21)",
+             lambda: (closed_chain.chain_dynamics(q, qd, beta, L, geom),
+                      closed_chain.constraint_jacobian(q, L, geom),
+                      reduced.reduced_dynamics(q, qd, beta, L, geom),
+                      reduced.joint_kinematics(q, qd, L, geom)), "model", 30.0),
+        Step("the bounds of Properties 1, 4, 7 and the path states",
+             lambda: (inertia_bounds(sc, path_states(sc, np.linspace(0.0, 0.1, 3)).q),
+                      arm_inertia_bounds(beta[2:8], L[0], n=5)), "model", 3.0),
+        Step("the wall problem's loop and plant (simulate_wall)",
+             lambda: (simulate_wall(wc, 0.01),
+                      wall_model.constrained_dynamics(wc.arm, wc.wall, wq, wqd, np.zeros(2))),
+             "wall", 30.0),
     ]  # fmt: skip
+
+
+def precompile_parts(steps: list[Step], n: int) -> list[list[Step]]:
+    """``steps`` split into ``n`` parts for ``n`` processes: whole groups (:attr:`Step.group`),
+    the heaviest group first into the lightest part so far (by :attr:`Step.weight`), each part
+    in the steps' order. Parts may be empty (fewer groups than processes)."""
+    n = _validate.integer(n, "n", lo=1, hi=64)
+    groups: dict[str, list[Step]] = {}
+    for step in steps:
+        groups.setdefault(step.group, []).append(step)
+    parts: list[list[Step]] = [[] for _ in range(n)]
+    load = [0.0] * n
+    for members in sorted(groups.values(), key=lambda g: -sum(s.weight for s in g)):
+        i = load.index(min(load))
+        parts[i].extend(members)
+        load[i] += sum(s.weight for s in members)
+    order = {id(step): k for k, step in enumerate(steps)}
+    return [sorted(part, key=lambda s: order[id(s)]) for part in parts]
+
+
+def _done_marker(group: str):
+    """The file that says a group's entry points are compiled in this cache (None without JIT)."""
+    from dualarm.base import jit
+
+    return None if jit.CACHE_DIR is None else jit.CACHE_DIR / f".precompiled-{group}"
+
+
+def missing_steps(steps: list[Step] | None = None) -> list[Step]:
+    """The steps (default :func:`precompile_steps`) whose group is not marked compiled in this
+    cache yet; none without the JIT."""
+    steps = precompile_steps() if steps is None else steps
+    missing = []
+    for step in steps:
+        marker = _done_marker(step.group)
+        if marker is not None and not marker.exists():
+            missing.append(step)
+    return missing
 
 
 def _bar(done: int, total: int, width: int = 24) -> str:
@@ -90,9 +163,18 @@ def _bar(done: int, total: int, width: int = 24) -> str:
     return "[" + "#" * filled + "-" * (width - filled) + f"] {done}/{total}"
 
 
-def precompile(stream=None) -> float:
-    """Compile (or load from the cache) every entry point of :func:`precompile_steps`, printing
-    a progress bar; returns the seconds it took."""
+def precompile(stream=None, part: tuple[int, int] | None = None) -> float:
+    """Compile (or load from the cache) every entry point of :func:`precompile_steps` whose
+    group is not done yet (:func:`missing_steps`), printing a progress bar, and mark each group
+    done; returns the seconds it took.
+
+    Parameters
+    ----------
+    stream : file, optional
+        Where the progress goes (default ``sys.stdout``).
+    part : (int, int), optional
+        ``(i, n)``: only part i (from 0) of :func:`precompile_parts` into n parts.
+    """
     from dualarm.base import jit
 
     out = sys.stdout if stream is None else stream
@@ -102,19 +184,74 @@ def precompile(stream=None) -> float:
         return 0.0
     from dualarm.base.cold_start import silenced
 
-    print(f"dualarm: compiling into {jit.CACHE_DIR}", file=out, flush=True)
     t_all = time.perf_counter()
     with silenced():  # the progress bar says what is compiled
-        steps = precompile_steps()
-        for i, (what, call) in enumerate(steps):
-            print(f"\r{_bar(i, len(steps))} {what} ...", end="", file=out, flush=True)
+        steps = missing_steps(precompile_steps())
+        if part is not None:
+            steps = precompile_parts(steps, part[1])[part[0]]
+        if not steps:
+            print(f"dualarm: every entry point is compiled already ({jit.CACHE_DIR})", file=out,
+                  flush=True)  # fmt: skip
+            return time.perf_counter() - t_all
+        print(f"dualarm: compiling into {jit.CACHE_DIR}", file=out, flush=True)
+        for i, step in enumerate(steps):
+            print(f"\r{_bar(i, len(steps))} {step.what} ...", end="", file=out, flush=True)
             t0 = time.perf_counter()
-            call()
-            print(f"\r{_bar(i + 1, len(steps))} {what}: {time.perf_counter() - t0:.1f} s",
+            step.call()
+            print(f"\r{_bar(i + 1, len(steps))} {step.what}: {time.perf_counter() - t0:.1f} s",
                   file=out, flush=True)  # fmt: skip
+            if i + 1 == len(steps) or steps[i + 1].group != step.group:
+                marker = _done_marker(step.group)
+                marker.parent.mkdir(parents=True, exist_ok=True)
+                marker.touch()
     total = time.perf_counter() - t_all
     print(f"dualarm: every entry point compiled in {total:.0f} s", file=out, flush=True)
     return total
+
+
+def precompile_jobs(jobs: int, stream=None) -> float:
+    """:func:`precompile` in ``jobs`` processes at once (``python -m dualarm precompile --part
+    i/jobs``), each compiling whole groups that the others do not; prints each process's report
+    when it ends and returns the seconds it took. Nothing is started when every group is done.
+    """
+    jobs = _validate.integer(jobs, "jobs", lo=1, hi=64)
+    out = sys.stdout if stream is None else stream
+    t0 = time.perf_counter()
+    missing = missing_steps()
+    if not missing:
+        print("dualarm: every entry point is compiled already", file=out, flush=True)
+        return time.perf_counter() - t0
+    parts = [p for p in range(jobs) if precompile_parts(missing, jobs)[p]]
+    procs = [
+        subprocess.Popen([sys.executable, "-m", "dualarm", "precompile", "--part", f"{p}/{jobs}"],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        for p in parts
+    ]  # fmt: skip
+    failed = []
+    for p, proc in zip(parts, procs, strict=True):
+        report, _ = proc.communicate()
+        for line in report.replace("\r", "\n").splitlines():
+            if line.strip() and not line.endswith("..."):
+                print(f"[part {p + 1}/{jobs}] {line}", file=out, flush=True)
+        if proc.returncode != 0:
+            failed.append(p + 1)
+    if failed:
+        raise RuntimeError(f"python -m dualarm precompile: part(s) {failed} of {jobs} failed")
+    total = time.perf_counter() - t0
+    print(f"dualarm: every entry point compiled in {total:.0f} s ({len(procs)} processes)",
+          file=out, flush=True)  # fmt: skip
+    return total
+
+
+def _part(text: str) -> tuple[int, int]:
+    """``"I/N"`` (I from 0) as (I, N), for ``--part``."""
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--part must be I/N, got {text!r}") from None
+    if not (n >= 1 and 0 <= i < n):
+        raise argparse.ArgumentTypeError(f"--part I/N needs 0 <= I < N, got {text!r}")
+    return i, n
 
 
 def _check_argv(argv) -> list[str]:
@@ -131,8 +268,25 @@ def precompile_command(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m dualarm precompile", description="compile every entry point the book uses"
     )
-    parser.parse_args(argv)
-    precompile()
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="processes compiling at once, each whole groups (default 1)",
+    )
+    parser.add_argument(
+        "--part",
+        type=_part,
+        default=None,
+        help="I/N: only part I (from 0) of the groups split N ways",
+    )
+    args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, got {args.jobs}")
+    if args.jobs > 1 and args.part is None:
+        precompile_jobs(args.jobs)
+    else:
+        precompile(part=args.part)
     return 0
 
 

@@ -9,6 +9,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 import dualarm.__main__ as cli
 from dualarm.__main__ import COMMANDS, main, progress_line
 from dualarm.base import jit
@@ -62,24 +64,98 @@ def test_python_dash_m_runs_the_table():
     assert proc.returncode == 0 and "montecarlo" in proc.stdout
 
 
-def test_precompile_shows_a_progress_bar(monkeypatch):
+def _fake_steps(calls, groups=("a", "a", "b")):
+    return [
+        cli.Step(f"step {i}", lambda i=i: calls.append(i), group, float(i + 1))
+        for i, group in enumerate(groups)
+    ]
+
+
+def test_precompile_shows_a_progress_bar(monkeypatch, tmp_path):
     calls = []
-    steps = [("first step", lambda: calls.append(1)), ("second step", lambda: calls.append(2))]
-    monkeypatch.setattr(cli, "precompile_steps", lambda: steps)
+    monkeypatch.setattr(cli, "precompile_steps", lambda: _fake_steps(calls, ("a", "b")))
     monkeypatch.setattr(jit, "JIT_ENABLED", True)
+    monkeypatch.setattr(jit, "CACHE_DIR", tmp_path / "numba-x")
     out = io.StringIO()
     cli.precompile(stream=out)
     text = out.getvalue()
-    assert calls == [1, 2]
-    assert "[" + "#" * 12 + "-" * 12 + "] 1/2 first step:" in text
-    assert "[" + "#" * 24 + "] 2/2 second step:" in text
+    assert calls == [0, 1]
+    assert "[" + "#" * 12 + "-" * 12 + "] 1/2 step 0:" in text
+    assert "[" + "#" * 24 + "] 2/2 step 1:" in text
     assert "every entry point compiled" in text
 
 
+def test_precompile_marks_each_group_done_and_skips_it(monkeypatch, tmp_path):
+    """A group is marked done once all its steps ran; a second call runs only what a failed
+    call left, and none once every group is done."""
+    calls = []
+    steps = _fake_steps(calls)
+
+    def boom():
+        raise RuntimeError("compile failed")
+
+    monkeypatch.setattr(jit, "JIT_ENABLED", True)
+    monkeypatch.setattr(jit, "CACHE_DIR", tmp_path / "numba-x")
+    monkeypatch.setattr(cli, "precompile_steps", lambda: steps[:2] + [steps[2]._replace(call=boom)])
+    with pytest.raises(RuntimeError, match="compile failed"):
+        cli.precompile(stream=io.StringIO())
+    assert calls == [0, 1]
+    assert [s.what for s in cli.missing_steps(steps)] == ["step 2"]
+    monkeypatch.setattr(cli, "precompile_steps", lambda: steps)
+    cli.precompile(stream=io.StringIO())
+    assert calls == [0, 1, 2] and cli.missing_steps(steps) == []
+    out = io.StringIO()
+    cli.precompile(stream=out)
+    assert calls == [0, 1, 2] and "compiled already" in out.getvalue()
+    assert cli.precompile_jobs(2, stream=out) < 60  # nothing missing: no process started
+    assert out.getvalue().count("compiled already") == 2
+
+
+def test_precompile_parts_keep_groups_whole_and_balance_them():
+    steps = _fake_steps([], ("loop", "loop", "model", "model", "wall", "small"))
+    weights = {}
+    for s in steps:
+        weights[s.group] = weights.get(s.group, 0.0) + s.weight
+    for n in (1, 2, 3, 5):
+        parts = cli.precompile_parts(steps, n)
+        assert len(parts) == n
+        flat = [s for part in parts for s in part]
+        assert sorted(s.what for s in flat) == sorted(s.what for s in steps)  # each once
+        for part in parts:
+            assert part == [s for s in steps if s in part]  # the steps' order
+            for group in {s.group for s in part}:  # whole groups
+                assert [s for s in part if s.group == group] == [
+                    s for s in steps if s.group == group
+                ]
+    two = [sum(s.weight for s in part) for part in cli.precompile_parts(steps, 2)]
+    assert sorted(two) == [10.0, 11.0]  # model 7 + loop 3 against small 6 + wall 5
+    with pytest.raises(ValueError, match="n"):
+        cli.precompile_parts(steps, 0)
+
+
 def test_every_step_names_what_it_compiles():
-    names = [what for what, _ in cli.precompile_steps()]
+    steps = cli.precompile_steps()
+    names = [step.what for step in steps]
     assert any("simulate)" in n for n in names) and any("simulate_batch" in n for n in names)
     assert len(set(names)) == len(names)
+    groups = [step.group for step in steps]
+    # a group's steps are adjacent (one process runs them in order), the loop's batch with it
+    assert [g for i, g in enumerate(groups) if i == 0 or groups[i - 1] != g] == list(
+        dict.fromkeys(groups)
+    )
+    batch = next(s for s in steps if "simulate_batch" in s.what)
+    assert batch.group == next(s for s in steps if "simulate)" in s.what).group
+    assert all(step.weight > 0 for step in steps)
+
+
+def test_the_part_option_is_checked(capsys):
+    for bad in ("2/2", "x", "1/0", "-1/2"):
+        with pytest.raises(SystemExit):
+            main(["precompile", "--part", bad])
+        assert "--part" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["precompile", "--jobs", "0"])
+    assert "--jobs" in capsys.readouterr().err
 
 
 def test_the_command_line_without_the_jit():
