@@ -155,9 +155,13 @@ def expected_cost(nb) -> int:
 def precompile(workers: int = WORKERS) -> None:
     """``python -m dualarm precompile --jobs workers`` in the build's Python: the entry points
     the chapters use whose compile group is not in the compile cache yet, each compiled once,
-    in ``workers`` processes at once (it returns at once when the cache has them all). Its
+    in ``workers`` processes at once; nothing is started when the cache has them all. Its
     report goes to the log; a failure is logged and left to the chapters, which then compile
     what they need themselves."""
+    from dualarm.__main__ import missing_steps
+
+    if not missing_steps():
+        return
     t0 = time.monotonic()
     cmd = [sys.executable, "-m", "dualarm", "precompile", "--jobs", str(workers)]
     done = subprocess.run(cmd, capture_output=True, text=True)

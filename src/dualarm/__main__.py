@@ -74,7 +74,13 @@ class Step(NamedTuple):
 
 
 def precompile_steps() -> list[Step]:
-    """The :class:`Step` of every compiled entry point the book uses, the longest first."""
+    """The :class:`Step` of every compiled entry point the book uses, the longest first.
+
+    Building the list compiles nothing: the inputs that take a compiled call themselves (a
+    state on the constraint manifold) are made inside the steps that use them, so that a
+    process compiles only its own part (:func:`precompile_parts`)."""
+    from functools import cache
+
     import numpy as np
 
     from dualarm.model import closed_chain, reduced
@@ -91,33 +97,53 @@ def precompile_steps() -> list[Step]:
 
     sc = paper_scenario()
     L, geom, beta = sc.system.lengths, sc.system.geom, sc.system.beta
-    q, qd = manifold_state(np.array([-0.5, 0.8]), np.zeros(2), L, geom)
     z6 = np.zeros(6)
     wc = WallCase()
-    wq, wqd = wall_model.manifold_state(wc.arm, wc.wall, 0.0)
+
+    @cache
+    def state():  # (q, q') on the manifold (the first call compiles manifold_state)
+        return manifold_state(np.array([-0.5, 0.8]), np.zeros(2), L, geom)
+
+    def kkt():
+        q, qd = state()
+        return constrained_accelerations(q, qd, z6, z6, beta, L, geom)
+
+    def one_arm():
+        q, qd = state()
+        return (
+            arm_dynamics(q[:3], qd[:3], beta[2:8], L[0], 9.8),
+            arm_regressor(q[:3], qd[:3], z6[:3], z6[:3], L[0], 9.8),
+            inverse_kinematics(np.array([0.5, 0.6, 0.0]), L[0]),
+        )
+
+    def chain():
+        q, qd = state()
+        return (
+            closed_chain.chain_dynamics(q, qd, beta, L, geom),
+            closed_chain.constraint_jacobian(q, L, geom),
+            reduced.reduced_dynamics(q, qd, beta, L, geom),
+            reduced.joint_kinematics(q, qd, L, geom),
+        )
+
+    def wall():
+        wq, wqd = wall_model.manifold_state(wc.arm, wc.wall, 0.0)
+        return (
+            simulate_wall(wc, 0.01),
+            wall_model.constrained_dynamics(wc.arm, wc.wall, wq, wqd, np.zeros(2)),
+        )
+
     return [
         Step("the closed loop of Section IV (simulate)", lambda: simulate(sc, 0.01),
              "loop", 52.0),
         Step("the batch of runs over the cores (simulate_batch)",
-             lambda: simulate_batch([sc, sc], 0.01), "loop", 19.0),
-        Step("the manifold state and the KKT plant (12)-(14)",
-             lambda: constrained_accelerations(q, qd, z6, z6, beta, L, geom), "model", 30.0),
-        Step("one arm: (34), the regressor (6), the inverse kinematics",
-             lambda: (arm_dynamics(q[:3], qd[:3], beta[2:8], L[0], 9.8),
-                      arm_regressor(q[:3], qd[:3], z6[:3], z6[:3], L[0], 9.8),
-                      inverse_kinematics(np.array([0.5, 0.6, 0.0]), L[0])), "model", 3.0),
-        Step("the chain (13)-(16) and the reduced model (17)-(21)",
-             lambda: (closed_chain.chain_dynamics(q, qd, beta, L, geom),
-                      closed_chain.constraint_jacobian(q, L, geom),
-                      reduced.reduced_dynamics(q, qd, beta, L, geom),
-                      reduced.joint_kinematics(q, qd, L, geom)), "model", 30.0),
+             lambda: simulate_batch([sc, sc], 0.01), "loop", 1.0),
+        Step("the manifold state and the KKT plant (12)-(14)", kkt, "model", 24.0),
+        Step("one arm: (34), the regressor (6), the inverse kinematics", one_arm, "model", 2.0),
+        Step("the chain (13)-(16) and the reduced model (17)-(21)", chain, "model", 31.0),
         Step("the bounds of Properties 1, 4, 7 and the path states",
              lambda: (inertia_bounds(sc, path_states(sc, np.linspace(0.0, 0.1, 3)).q),
                       arm_inertia_bounds(beta[2:8], L[0], n=5)), "model", 3.0),
-        Step("the wall problem's loop and plant (simulate_wall)",
-             lambda: (simulate_wall(wc, 0.01),
-                      wall_model.constrained_dynamics(wc.arm, wc.wall, wq, wqd, np.zeros(2))),
-             "wall", 30.0),
+        Step("the wall problem's loop and plant (simulate_wall)", wall, "wall", 32.0),
     ]  # fmt: skip
 
 
