@@ -123,7 +123,7 @@ if SHARED_CACHE:
         _caching.CacheImpl._locator_classes.insert(0, PackageCacheLocator)
 
 
-def kernel(fn: F | None = None, *, inline: bool = True):
+def kernel(fn: F | None = None, *, inline: bool = True, nogil: bool = False):
     """Compile ``fn`` with ``numba.njit(cache=True)`` when the JIT is enabled, else return it.
 
     ``@kernel`` functions are inlined into their compiled callers at numba's IR level
@@ -132,13 +132,16 @@ def kernel(fn: F | None = None, *, inline: bool = True):
     3 x 3 product. The few large kernels that several others call (the plant state, the
     controller, the loop itself) are ``@kernel(inline=False)``: inlining those too would multiply
     the compile time and memory several times over. Called from Python, both kinds are ordinary
-    compiled functions.
+    compiled functions. ``nogil=True`` releases the GIL while the compiled function runs (the
+    loop's slice: a batch runs its runs in threads).
     """
 
     def wrap(f: F) -> F:
         if not JIT_ENABLED:
             return f
         opts = {"cache": True, "inline": "always"} if inline else {"cache": True}
+        if nogil:
+            opts["nogil"] = True
         return _numba.njit(**opts)(f)  # type: ignore[return-value]
 
     return wrap if fn is None else wrap(fn)

@@ -1,8 +1,8 @@
 """Many runs in one compiled call: :func:`simulate_batch`, and its scale-out over an executor.
 
-Each run of a batch is the kernel of :func:`dualarm.simulate` (``run_slice``)
-on its own inputs, the runs spread over the cores (``prange``,
-``run_batch_slice``), slice by slice, so a batch reproduces the single
+Each run of a batch is the kernel of :func:`dualarm.simulate` (``run_slice``, compiled once
+for both) on its own inputs, the runs spread over the cores (threads, as the kernel releases
+the GIL: ``run_batch_slice``), slice by slice, so a batch reproduces the single
 runs bit for bit and Ctrl-C stops it between two slices. Given a ``concurrent.futures``
 executor, the runs travel in chunks (:func:`batch_chunk`, :func:`map_chunks`), each chunk one
 in-process batch. ``benchmarks/`` times both.

@@ -18,12 +18,15 @@ every law (:mod:`dualarm.control.interface`).
 from __future__ import annotations
 
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
 from typing import NamedTuple
 
 import numpy as np
 
+from dualarm.base import jit as _jit
 from dualarm.base import validate as _validate
-from dualarm.base.jit import kernel, parallel_kernel, prange, run_of
+from dualarm.base.jit import kernel, run_of
 from dualarm.control.controllers import controller_torque_kernel
 from dualarm.control.interface import JointKinematics, Measurement, Reference
 from dualarm.model.manifold_plant import (
@@ -389,7 +392,7 @@ def _store(carry, z, tau, f_meas, t_end) -> None:
     carry[CARRY_T_END] = t_end
 
 
-@kernel(inline=False)
+@kernel(inline=False, nogil=True)
 def run_slice(k0, k1, n, Ts, plant, ctrl, force_limit, out, carry):
     """Periods k0 .. k1 - 1 (of n) of one run; row k of ``out`` at t_k (the row layout
     :data:`dualarm.sim.result.ROW_LAYOUT`). ``carry`` (:data:`CARRY_WIDTH`,) holds the run's
@@ -474,28 +477,55 @@ def run_slice(k0, k1, n, Ts, plant, ctrl, force_limit, out, carry):
     return k1, RUNNING
 
 
-@parallel_kernel
-def run_batch_slice(k0, k1, n, Ts, plant, ctrl, force_limit, out, carry, rows, status):
-    """``run_slice`` for every run b of a batch that is still running (``status[b]`` is
-    :data:`dualarm.sim.result.RUNNING`), in parallel (prange).
+def batch_threads() -> int:
+    """Threads a batch spreads its runs over: numba's ``NUMBA_NUM_THREADS`` (default: every
+    core) under the JIT, 1 without it (plain Python holds the GIL)."""
+    if not _jit.JIT_ENABLED:
+        return 1
+    import numba
 
-    ``plant`` and ``ctrl`` carry the runs along the leading axis of every field
-    (``dualarm.base.jit.run_of`` takes run b's record), ``out`` is (runs, n, ROW_WIDTH),
-    ``carry`` (runs, CARRY_WIDTH); each run is the single-run kernel on its own inputs and carry,
-    so a batch reproduces the single runs bit for bit. Each run works on private copies of its
-    inputs and carry (views into the shared batch arrays would share one reference count
-    between the threads), and writes its rows of the shared output entry by entry.
+    return max(1, int(numba.config.NUMBA_NUM_THREADS or os.cpu_count() or 1))
+
+
+#: The batch threads: (process id, pool), made on first use (a forked child makes its own).
+_POOL: tuple[int, ThreadPoolExecutor] | None = None
+
+
+def _pool() -> ThreadPoolExecutor:
+    global _POOL
+    if _POOL is None or _POOL[0] != os.getpid():
+        _POOL = (
+            os.getpid(),
+            ThreadPoolExecutor(batch_threads(), thread_name_prefix="dualarm-batch"),
+        )
+    return _POOL[1]
+
+
+def run_batch_slice(k0, k1, n, Ts, plants, ctrls, force_limit, out, carry, rows, status) -> None:
+    """``run_slice`` for every run b of a batch that is still running (``status[b]`` is
+    :data:`dualarm.sim.result.RUNNING`), the runs spread over :func:`batch_threads` threads.
+
+    ``plants[b]`` and ``ctrls[b]`` are run b's records (``dualarm.base.jit.run_of`` of the
+    batch's), ``out`` is (runs, n, ROW_WIDTH), ``carry`` (runs, CARRY_WIDTH); ``rows`` and
+    ``status`` (runs,) are updated. Each run is the single-run kernel, compiled once for
+    :func:`dualarm.simulate` too, on its own records and on its own rows and carry (views of the
+    batch's arrays), so a batch reproduces the single runs bit for bit; ``run_slice`` releases
+    the GIL, so the threads run on all cores.
     """
-    for b in prange(carry.shape[0]):
-        if status[b] != RUNNING:
-            continue
-        c = carry[b].copy()
-        r, st = run_slice(k0, k1, n, Ts, run_of(plant, b), run_of(ctrl, b), force_limit[b],
-                          out[b], c)  # fmt: skip
-        for i in range(CARRY_WIDTH):
-            carry[b, i] = c[i]
-        rows[b] = r
-        status[b] = st
+    active = [b for b in range(len(plants)) if status[b] == RUNNING]
+
+    def work(runs) -> None:
+        for b in runs:
+            rows[b], status[b] = run_slice(k0, k1, n, Ts, plants[b], ctrls[b], force_limit[b],
+                                           out[b], carry[b])  # fmt: skip
+
+    threads = min(batch_threads(), len(active))
+    if threads <= 1:
+        work(active)
+        return
+    # every thread takes every threads-th run: runs that stop early spread over the threads
+    for done in [_pool().submit(work, active[i::threads]) for i in range(threads)]:
+        done.result()
 
 
 #: Simulated time per slice, s: a compiled call returns this often, so that Python can look at
@@ -556,7 +586,10 @@ class SliceRunner:
         f_d0 = np.asarray(f_d0, dtype=float).reshape(runs, 4)
         for b in range(runs):
             initial_carry(self.carry[b], z0[b], f_d0[b])
-        if not self.batch:
+        if self.batch:  # each run's own records, taken once for the whole run
+            self.plants = [run_of(plant, b) for b in range(runs)]
+            self.ctrls = [run_of(ctrl, b) for b in range(runs)]
+        else:
             self.carry = self.carry[0]
         self.n, self.Ts, self.plant, self.ctrl, self.out = n, float(Ts), plant, ctrl, out
         self.force_limit = force_limit if self.batch else float(force_limit)
@@ -576,8 +609,9 @@ class SliceRunner:
             return False
         k1 = min(self.k + self.per_slice, self.n)
         if self.batch:
-            run_batch_slice(self.k, k1, self.n, self.Ts, self.plant, self.ctrl, self.force_limit,
-                            self.out, self.carry, self.rows, self.status)  # fmt: skip
+            run_batch_slice(self.k, k1, self.n, self.Ts, self.plants, self.ctrls,
+                            self.force_limit, self.out, self.carry, self.rows,
+                            self.status)  # fmt: skip
         else:
             self.rows, self.status = run_slice(self.k, k1, self.n, self.Ts, self.plant, self.ctrl,
                                                self.force_limit, self.out, self.carry)  # fmt: skip
