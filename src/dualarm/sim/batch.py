@@ -121,9 +121,11 @@ def batch_chunk(scenarios: list, t_final: float) -> list[SimResult]:
 def check_start_method(executor) -> None:
     """Refuse a process pool whose workers start by ``fork``, before any worker starts.
 
-    A forked child inherits a copy of this process's OpenMP (numba's threading layer) state
-    without its threads; once this process has run a compiled batch, the child crashes ("fork()
-    called from a process already using GNU OpenMP") and the pool raises ``BrokenProcessPool``.
+    A forked child inherits a copy of this process's state without its threads (the batch's
+    threads, and the state of any threading library a compiled function started, such as GNU
+    OpenMP, whose forked children crash with "fork() called from a process already using GNU
+    OpenMP" and leave the pool ``BrokenProcessPool``): a child may then wait on a lock that no
+    thread of it will release.
     ``fork`` is the default start method on Linux up to Python 3.13, so a default
     ``ProcessPoolExecutor()`` is refused too; ``spawn`` and ``forkserver`` workers start from a
     fresh interpreter and are safe.
