@@ -1,6 +1,6 @@
 """One visit to every page of the built book, in headless Chromium, served from 127.0.0.1 only.
 
-Each visit gathers what two tests assert, so that no page is loaded twice:
+Each visit gathers what several tests assert, so that no page is loaded twice:
 
 * the page works offline (tests/browser/test_offline.py): no request to another host, no console or
   page error, no failed response, MathJax has typeset all math (no raw ``\\(`` left, no MathJax
@@ -13,7 +13,20 @@ Each visit gathers what two tests assert, so that no page is loaded twice:
   or copy page text by design) and the controls inside iframes (the 3D replay's player, tested
   in tests/browser/test_simulation.py). A control counts as enabled unless it is disabled, inside an
   ``inert`` subtree, hidden, or ``aria-disabled``. "What the reader sees" is the text, images and
-  canvas pixels of the control's cell output, minus the control's own readout.
+  canvas pixels of the control's cell output, minus the control's own readout;
+* the alt text of every image in a cell's output, inside the widgets too
+  (tests/browser/test_explorers.py);
+* the page at 400 px (a phone; tests/browser/test_narrow.py and tests/browser/test_explorers.py):
+  what is cut or off the screen, and how far each explorer reaches past the article's column.
+
+A visit loads the page at 1200 px, inspects it, runs axe-core and lists the images' alt text,
+then narrows the viewport to 400 px and probes the layout there, and widens it back to 1200 px
+before trying the controls (so that they act on the layout they had when loaded, and the probe
+sees the page as loaded, before any control has moved). The page follows the resize as it
+follows a phone's rotation: the theme and the book's CSS by media queries, the explorers' charts
+by their resize observers, and tools/static/dualarm.js restacks the wide tables on every
+resize; so the probe at 400 px finds what a fresh load at 400 px would (for the stacked
+tables, tests/browser/test_narrow.py checks both ways).
 
 The pages are shared out over two threads, each with a browser of its own (playwright's sync
 API is per thread), as this machine has two cores.
@@ -37,6 +50,23 @@ AXE_JS = ROOT / "_vendor" / "axe-core" / "axe.min.js"
 LOCAL_HOSTS = {"127.0.0.1"}
 WORKERS = 2
 SOURCE_SAMPLE = 4  # highlighted source pages visited besides their index (see book_pages)
+
+#: The viewport of a visit, and the narrow one (a phone) of its layout probe.
+WIDE = {"width": 1200, "height": 900}
+NARROW = {"width": 400, "height": 900}
+#: The explorers and widgets, left out of the narrow page probe (:data:`OFF_SCREEN`): their
+#: own probe (:data:`EXPLORER_FIT`) checks them.
+NARROW_SKIP = (
+    ".dualarm-static-explorer, .dualarm-sliding1d-grid, .dualarm-replay-box, .jupyter-widgets"
+)
+#: The explorers' root elements, by kind (:data:`EXPLORER_FIT`).
+EXPLORER_ROOTS = (
+    ".dualarm-static-explorer, .dualarm-browser-explorer, .dualarm-explorer,"
+    " .dualarm-reaching-explorer,"
+    " .dualarm-static-grid, .dualarm-reaching-grid, .dualarm-sliding1d-live,"
+    " .dualarm-sliding1d-grid, .dualarm-pose-slider, .dualarm-pose-browser,"
+    " .dualarm-sliding1d-browser"
+)
 
 # Run in the page after it has loaded: waits for MathJax and the widget manager, then reports.
 INSPECT = """
@@ -86,6 +116,90 @@ async () => {
   out.images = document.images.length;
   out.widgets = views;
   return out;
+}
+"""
+
+# Waits until the widgets and the explorers' charts of the page are drawn (at most 60 s).
+EXPLORERS_READY = """
+async () => {
+  const views = document.querySelectorAll(
+      'script[type="application/vnd.jupyter.widget-view+json"]').length;
+  const t0 = Date.now();
+  while (Date.now() - t0 < 60000) {
+    const shown = document.querySelectorAll('.jupyter-widgets').length;
+    const boards = [...document.querySelectorAll(
+        '.dualarm-live-dashboard, .dualarm-browser-explorer')];
+    if (shown >= views && boards.every(b => b.dataset.revision)) break;
+    await new Promise(r => setTimeout(r, 200));
+  }
+  const boards = document.querySelectorAll('.dualarm-live-dashboard, .dualarm-browser-explorer');
+  if (views || boards.length)
+    await new Promise(r => setTimeout(r, 500));  // the resize observers' redraw
+}
+"""
+
+# Every image in a cell's output: [inside a widget, its alt text].
+OUTPUT_IMAGES = """() => [...document.querySelectorAll('.cell_output img, .output img')]
+  .map(i => [i.closest('.jupyter-widgets') !== null, (i.alt || '').trim()])"""
+
+# Everything on the page that is cut or off the screen, outside ``skip`` (what "cut" and "off
+# the screen" mean: tests/browser/test_narrow.py). MathJax's own clipped parts are left out: a
+# stretchy bracket is drawn by clipping repeated glyphs.
+OFF_SCREEN = """(skip) => {
+  const out = [];
+  const vw = document.documentElement.clientWidth;
+  if (document.documentElement.scrollWidth > vw + 1)
+    out.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${vw}`);
+  const main = document.querySelector('main') || document.body;
+  const name = (el) => `${el.tagName}.${String(el.className).slice(0, 30)} ` +
+                       `"${(el.textContent || '').trim().slice(0, 40)}"`;
+  const scrolledBox = (el) => {
+    for (let p = el.parentElement; p && p !== document.body; p = p.parentElement) {
+      const ox = getComputedStyle(p).overflowX;
+      if ((ox === 'auto' || ox === 'scroll') && p.tagName !== 'TABLE'
+          && !p.classList.contains('pst-scrollable-table-container')) return p;
+    }
+    return null;
+  };
+  for (const el of main.querySelectorAll('*')) {
+    if (el.closest(skip) || el.tagName.startsWith('MJX-')) continue;
+    // a closed drawer (the page's contents on a phone) is hidden until opened: not on screen
+    if (!el.checkVisibility({visibilityProperty: true})) continue;
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) continue;
+    const ox = getComputedStyle(el).overflowX;
+    if ((ox === 'hidden' || ox === 'clip') && el.scrollWidth > el.clientWidth + 1)
+      out.push(`cut (${el.scrollWidth} > ${el.clientWidth}): ${name(el)}`);
+    else if (r.right > vw + 1 && !scrolledBox(el))
+      out.push(`beyond the edge (${Math.round(r.right)} > ${vw}): ${name(el)}`);
+  }
+  for (const t of main.querySelectorAll('table')) {
+    if (t.closest(skip)) continue;
+    const box = t.parentElement;
+    if (box.scrollWidth > box.clientWidth + 1 || t.getBoundingClientRect().right > vw + 1)
+      out.push(`a table wider than the screen: "${t.textContent.trim().slice(0, 40)}"`);
+  }
+  return out;
+}"""
+
+# For each explorer (the elements ``sel``): its kind, width, how far it or anything shown in it
+# reaches past the article's column (or the viewport), by what, and how far it scrolls sideways.
+EXPLORER_FIT = """
+(sel) => {
+  const column = document.querySelector('.bd-article') || document.querySelector('main');
+  const right = Math.min(column.getBoundingClientRect().right, window.innerWidth);
+  return [...document.querySelectorAll(sel)].map(el => {
+    const box = el.getBoundingClientRect();
+    let worst = box.right, what = el.className;
+    for (const d of el.querySelectorAll('*')) {
+      const r = d.getBoundingClientRect();
+      if (r.width === 0 || d.closest('[hidden]')) continue;  // not shown (e.g. other panels)
+      if (r.right > worst) { worst = r.right; what = d.tagName + '.' + d.className; }
+    }
+    return {cls: el.className.split(' ').find(c => c.startsWith('dualarm-')),
+            width: Math.round(box.width), over: Math.round(worst - right), what,
+            scroll: el.scrollWidth - el.clientWidth};
+  });
 }
 """
 
@@ -204,6 +318,14 @@ class PageVisit:
     loads: dict[str, int] = field(default_factory=dict)
     #: axe-core's violations: [{id, impact, help, nodes: [{target, impact, html}]}].
     axe: list[dict] = field(default_factory=list)
+    #: Every image in a cell's output: (inside a widget, its alt text).
+    output_images: list[tuple[bool, str]] = field(default_factory=list)
+    #: The viewport's width of the narrow probe (:data:`NARROW`), px.
+    narrow_width: int = 0
+    #: What is cut or off the screen at that width (:data:`OFF_SCREEN`, explorers left out).
+    narrow: list[str] = field(default_factory=list)
+    #: Each explorer at that width: {cls, width, over, what, scroll} (:data:`EXPLORER_FIT`).
+    explorers: list[dict] = field(default_factory=list)
 
     @property
     def weight(self) -> int:
@@ -223,6 +345,30 @@ class PageVisit:
 def _settle(page) -> None:
     page.wait_for_timeout(250)
     page.evaluate("() => new Promise(r => requestAnimationFrame(() => r()))")
+
+
+# Resolves after the second animation frame: the resize event, the resize observers and the
+# layout they cause have all run by then.
+_TWO_FRAMES = """() => new Promise(r => requestAnimationFrame(
+  () => requestAnimationFrame(() => r())))"""
+
+
+def resize(page, viewport: dict) -> None:
+    """Set ``page``'s viewport and wait until the page has followed (its resize handlers and
+    observers, and the charts they redraw)."""
+    page.set_viewport_size(viewport)
+    page.evaluate(_TWO_FRAMES)
+    page.wait_for_timeout(300)
+    page.evaluate(_TWO_FRAMES)
+
+
+def _look_narrow(page, result: PageVisit) -> None:
+    """The page at :data:`NARROW`: what is cut or off the screen, and each explorer's fit."""
+    resize(page, NARROW)
+    result.narrow_width = page.evaluate("() => window.innerWidth")
+    result.narrow = page.evaluate(OFF_SCREEN, NARROW_SKIP)
+    result.explorers = page.evaluate(EXPLORER_FIT, EXPLORER_ROOTS)
+    resize(page, WIDE)
 
 
 def _try_controls(page) -> list[Control]:
@@ -298,7 +444,8 @@ def loaded_files(urls: list[str], html: Path, base_url: str) -> dict[str, int]:
 def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str = "") -> PageVisit:
     """Open ``url`` in ``tab`` (whose context's route guard collects ``outside``), inspect the
     page (and, with ``html``, the book's folder served at ``base_url``, what it loads), run
-    axe-core on it, then try each of its enabled controls."""
+    axe-core on it, list the alt text of its output images, probe its layout at 400 px, then
+    try each of its enabled controls at 1200 px (see the module docstring for the order)."""
     result = PageVisit(rel)
     t0 = time.monotonic()
     tab.problems = result.problems
@@ -312,6 +459,9 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
         result.loads = loaded_files(page.evaluate(LOADED), html, base_url)
     page.add_script_tag(path=str(AXE_JS))
     result.axe = page.evaluate(AXE)
+    page.evaluate(EXPLORERS_READY)
+    result.output_images = [(inside, alt) for inside, alt in page.evaluate(OUTPUT_IMAGES)]
+    _look_narrow(page, result)
     result.controls = _try_controls(page)
     page.wait_for_timeout(300)  # let late console messages arrive
     result.outside = tab.context.outside[start:]
@@ -323,9 +473,9 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
 
 
 def guarded_context(browser):
-    """A new context (1200 x 900) whose requests to other hosts are aborted and listed in
+    """A new context (:data:`WIDE`) whose requests to other hosts are aborted and listed in
     ``outside``."""
-    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    ctx = browser.new_context(viewport=dict(WIDE))
     ctx.outside = []
 
     def guard(route):
