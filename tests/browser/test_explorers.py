@@ -22,6 +22,8 @@ from __future__ import annotations
 import pytest
 
 from dualarm.views.style import chart_colors
+from tests.browser.book_visits import EXPLORER_ROOTS as EXPLORERS
+from tests.browser.book_visits import EXPLORERS_READY as READY
 
 pytestmark = [pytest.mark.book, pytest.mark.browser]
 
@@ -31,78 +33,41 @@ PAGES = (
     "book/08_reaching_time.html",
     "book/09_simulation.html",
 )
-#: The explorers' root elements, by kind.
-EXPLORERS = (
-    ".dualarm-static-explorer, .dualarm-browser-explorer, .dualarm-explorer,"
-    " .dualarm-reaching-explorer,"
-    " .dualarm-static-grid, .dualarm-reaching-grid, .dualarm-sliding1d-live,"
-    " .dualarm-sliding1d-grid, .dualarm-pose-slider, .dualarm-pose-browser,"
-    " .dualarm-sliding1d-browser"
-)
-NARROW = {"width": 400, "height": 900}
-
-# Waits until the widgets and the charts of the page are drawn.
-READY = """
-async () => {
-  const views = document.querySelectorAll(
-      'script[type="application/vnd.jupyter.widget-view+json"]').length;
-  const t0 = Date.now();
-  while (Date.now() - t0 < 60000) {
-    const shown = document.querySelectorAll('.jupyter-widgets').length;
-    const boards = [...document.querySelectorAll(
-        '.dualarm-live-dashboard, .dualarm-browser-explorer')];
-    if (shown >= views && boards.every(b => b.dataset.revision)) break;
-    await new Promise(r => setTimeout(r, 200));
-  }
-  await new Promise(r => setTimeout(r, 500));  // the resize observers' redraw
-}
-"""
-
-# For each explorer: its width, how far it or anything in it reaches past the column.
-OVERFLOW = """
-(sel) => {
-  const column = document.querySelector('.bd-article') || document.querySelector('main');
-  const right = Math.min(column.getBoundingClientRect().right, window.innerWidth);
-  return [...document.querySelectorAll(sel)].map(el => {
-    const box = el.getBoundingClientRect();
-    let worst = box.right, what = el.className;
-    for (const d of el.querySelectorAll('*')) {
-      const r = d.getBoundingClientRect();
-      if (r.width === 0 || d.closest('[hidden]')) continue;  // not shown (e.g. other panels)
-      if (r.right > worst) { worst = r.right; what = d.tagName + '.' + d.className; }
-    }
-    return {cls: el.className.split(' ').find(c => c.startsWith('dualarm-')),
-            width: Math.round(box.width), over: Math.round(worst - right), what,
-            scroll: el.scrollWidth - el.clientWidth};
-  });
-}
-"""
+#: The pages of the dark-mode and chart tests.
+CHART_PAGES = ("book/08_reaching_time.html", "book/09_simulation.html")
 
 
-def _open(offline_page, book_url, rel, **kw):
-    # the pages of many precomputed panels load slowly on a loaded machine
-    return offline_page(f"{book_url.rstrip('/')}/{rel}", timeout=120_000, **kw)
-
-
-def test_explorers_fit_a_400px_page(offline_page, book_url):
+def test_explorers_fit_a_400px_page(page_visits):
+    """Every explorer of every page, probed at 400 px in the page's visit
+    (tests/browser/book_visits.py), and at least one on each of :data:`PAGES`."""
+    assert set(PAGES) <= set(page_visits)
     found = []
-    for rel in PAGES:
-        with _open(offline_page, book_url, rel, viewport=NARROW) as page:
-            page.evaluate(READY)
-            rows = page.evaluate(OVERFLOW, EXPLORERS)
-            width = page.evaluate("() => document.documentElement.clientWidth")
-            assert rows, rel
-            for r in rows:
-                found.append((rel, r))
-                print(
-                    f"\n{rel} at {width} px: {r['cls']} {r['width']} px wide, "
-                    f"{max(r['over'], 0)} px past the column"
-                )
-            assert page.outside == []
+    for rel, v in page_visits.items():
+        assert v.explorers or rel not in PAGES, rel
+        for r in v.explorers:
+            found.append((rel, r))
+            print(
+                f"\n{rel} at {v.narrow_width} px: {r['cls']} {r['width']} px wide, "
+                f"{max(r['over'], 0)} px past the column"
+            )
     over = [(rel, r) for rel, r in found if r["over"] > 1 or r["scroll"] > 1]
     assert not over, over
     kinds = {r["cls"] for _, r in found}
     assert {"dualarm-static-explorer", "dualarm-browser-explorer"} <= kinds
+
+
+@pytest.fixture(scope="module")
+def chart_page(module_page):
+    """``chart_page(rel)``: the page ``rel`` of :data:`CHART_PAGES`, loaded once for this
+    module's tests (which leave it as they found it: light mode, the full time range, every
+    curve shown), its widgets and charts drawn."""
+
+    def get(rel):
+        page = module_page(rel)
+        page.evaluate(READY)
+        return page
+
+    return get
 
 
 # The luminance of a CSS colour, and the mean luminance of a canvas's drawn pixels.
@@ -166,31 +131,30 @@ def _set_mode(page, mode: str) -> None:
     page.wait_for_timeout(400)
 
 
-def test_explorers_follow_dark_mode(offline_page, book_url):
+def test_explorers_follow_dark_mode(chart_page):
     # the charts' axis text: dark grey on the light page, light grey on the dark one
     text = {mode: p["text"] for mode, p in chart_colors().items()}
     probe = [EXPLORERS, text["light"], text["dark"]]
-    for rel in ("book/08_reaching_time.html", "book/09_simulation.html"):
-        with _open(offline_page, book_url, rel) as page:
-            page.evaluate(READY)
-            light = page.evaluate(COLORS, probe)
-            _set_mode(page, "dark")
-            dark = page.evaluate(COLORS, probe)
-            _set_mode(page, "light")
-            again = page.evaluate(COLORS, probe)
-            for a, b, c in zip(light, dark, again, strict=True):
-                print(
-                    f"\n{rel} {a['cls']}: background luminance {a['bg']:.2f} -> {b['bg']:.2f}, "
-                    f"text contrast {a['contrast']:.1f} -> {b['contrast']:.1f}"
-                    + (f", chart text pixels {a['ink']} -> {b['ink']}" if a["ink"] else "")
-                )
-                assert a["bg"] > 0.8 and b["bg"] < 0.05, (rel, a, b)
-                assert a["contrast"] >= 4.5 and b["contrast"] >= 4.5, (rel, a, b)
-                if a["ink"] is not None:  # the charts redrawn in the dark palette, and back
-                    assert a["ink"]["light"] > 10 * max(a["ink"]["dark"], 10), (rel, a)
-                    assert b["ink"]["dark"] > 10 * max(b["ink"]["light"], 10), (rel, b)
-                    assert c["ink"]["light"] == pytest.approx(a["ink"]["light"], rel=0.05)
-            assert page.outside == []
+    for rel in CHART_PAGES:
+        page = chart_page(rel)
+        light = page.evaluate(COLORS, probe)
+        _set_mode(page, "dark")
+        dark = page.evaluate(COLORS, probe)
+        _set_mode(page, "light")
+        again = page.evaluate(COLORS, probe)
+        for a, b, c in zip(light, dark, again, strict=True):
+            print(
+                f"\n{rel} {a['cls']}: background luminance {a['bg']:.2f} -> {b['bg']:.2f}, "
+                f"text contrast {a['contrast']:.1f} -> {b['contrast']:.1f}"
+                + (f", chart text pixels {a['ink']} -> {b['ink']}" if a["ink"] else "")
+            )
+            assert a["bg"] > 0.8 and b["bg"] < 0.05, (rel, a, b)
+            assert a["contrast"] >= 4.5 and b["contrast"] >= 4.5, (rel, a, b)
+            if a["ink"] is not None:  # the charts redrawn in the dark palette, and back
+                assert a["ink"]["light"] > 10 * max(a["ink"]["dark"], 10), (rel, a)
+                assert b["ink"]["dark"] > 10 * max(b["ink"]["light"], 10), (rel, b)
+                assert c["ink"]["light"] == pytest.approx(a["ink"]["light"], rel=0.05)
+        assert page.outside == []
 
 
 RANGE = "el => [Number(el.dataset.xMin), Number(el.dataset.xMax)]"
@@ -220,41 +184,36 @@ def _drag_and_back(page, chart) -> dict:
         ("book/09_simulation.html", ".dualarm-browser-explorer"),
     ],
 )
-def test_charts_that_look_interactive_are(offline_page, book_url, rel, root):
-    with _open(offline_page, book_url, rel) as page:
-        page.evaluate(READY)
-        el = page.locator(root).first
-        chart = el.locator(".dualarm-chart").first
-        chart.scroll_into_view_if_needed()
-        z = _drag_and_back(page, chart)
-        print(
-            f"\n{rel}: time range {z['before']} -> dragged {z['zoomed']}"
-            f" -> double-click {z['back']}"
-        )
-        assert z["zoomed"][1] - z["zoomed"][0] < 0.5 * (z["before"][1] - z["before"][0]), z
-        assert z["back"] == pytest.approx(z["before"]), z
-        entry = chart.locator(".u-legend .u-series").nth(1)
-        entry.click()
-        assert "u-off" in (entry.get_attribute("class") or "")
-        entry.click()
-        assert "u-off" not in (entry.get_attribute("class") or "")
-        if "09" in rel:  # the explorer's own sliders act: none is disabled
-            assert page.locator(".dualarm-browser-explorer input:disabled").count() == 0
-        assert page.outside == []
+def test_charts_that_look_interactive_are(chart_page, rel, root):
+    page = chart_page(rel)
+    el = page.locator(root).first
+    chart = el.locator(".dualarm-chart").first
+    chart.scroll_into_view_if_needed()
+    z = _drag_and_back(page, chart)
+    print(f"\n{rel}: time range {z['before']} -> dragged {z['zoomed']} -> double-click {z['back']}")
+    assert z["zoomed"][1] - z["zoomed"][0] < 0.5 * (z["before"][1] - z["before"][0]), z
+    assert z["back"] == pytest.approx(z["before"]), z
+    entry = chart.locator(".u-legend .u-series").nth(1)
+    entry.click()
+    assert "u-off" in (entry.get_attribute("class") or "")
+    entry.click()
+    assert "u-off" not in (entry.get_attribute("class") or "")
+    if "09" in rel:  # the explorer's own sliders act: none is disabled
+        assert page.locator(".dualarm-browser-explorer input:disabled").count() == 0
+    assert page.outside == []
 
 
-def test_images_inside_widgets_have_alt_text(offline_page, book_url):
-    counts = {}
-    for rel in PAGES:
-        with _open(offline_page, book_url, rel) as page:
-            page.evaluate(READY)
-            imgs = page.evaluate(
-                "() => [...document.querySelectorAll('.cell_output img, .output img')]"
-                ".map(i => [i.closest('.jupyter-widgets') !== null, (i.alt || '').trim()])"
-            )
-            counts[rel] = sum(inside for inside, _ in imgs)
-            missing = [alt for _, alt in imgs if len(alt.split()) < 4]
-            assert not missing, (rel, missing)
+def test_images_inside_widgets_have_alt_text(page_visits):
+    """Every image in a cell's output on every page (listed in its visit,
+    tests/browser/book_visits.py, once its widgets and charts were drawn) has alt text."""
+    assert set(PAGES) <= set(page_visits)
+    missing = {
+        rel: [alt for _, alt in v.output_images if len(alt.split()) < 4]
+        for rel, v in page_visits.items()
+    }
+    missing = {rel: alts for rel, alts in missing.items() if alts}
+    assert not missing, missing
+    counts = {rel: sum(inside for inside, _ in page_visits[rel].output_images) for rel in PAGES}
     print(f"\nimages shown inside widgets, each with alt text: {counts}")
     # each page shows at least one (a widget stack shows only its chosen panel; the others'
     # <img> tags sit in the widget state, which tests/book/test_accessibility.py reads)
