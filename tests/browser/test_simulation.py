@@ -29,11 +29,11 @@ def base_url(built_html, book_url) -> str:
     return book_url.rstrip("/")
 
 
-@pytest.fixture
-def page(offline_page, base_url):
-    """The chapter page, offline: see ``open_offline_page`` in tests/chromium.py."""
-    with offline_page(f"{base_url}/{PAGE}") as pg:
-        yield pg
+@pytest.fixture(scope="module")
+def page(module_page, base_url):
+    """The chapter page, offline (tests/browser/conftest.py), loaded once for this module's
+    tests: the replay's test only watches its iframe, the grid's moves the grid's slider."""
+    return module_page(PAGE)
 
 
 def _play_time(frame) -> float:

@@ -18,13 +18,13 @@ pytestmark = [pytest.mark.book, pytest.mark.browser]
 PAGE = "book/02_sliding_mode_1d.html"
 
 
-@pytest.fixture
-def page(offline_page, built_html, book_url):
-    """The chapter page, offline: see ``open_offline_page`` in tests/chromium.py."""
+@pytest.fixture(scope="module")
+def page(module_page, built_html):
+    """The chapter page, offline (tests/browser/conftest.py), loaded once for this module's
+    tests: each moves the sliders of its own grid or explorer only."""
     assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
-    # the page holds some forty precomputed PNG panels (about 1.4 MB): allow a slow load
-    with offline_page(f"{book_url.rstrip('/')}/{PAGE}", timeout=120_000) as pg:
-        yield pg
+    # the page holds some forty precomputed PNG panels (about 1.4 MB): a slow load
+    return module_page(PAGE)
 
 
 def _wait_text(page, element, text: str) -> None:

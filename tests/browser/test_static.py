@@ -15,6 +15,9 @@
 * The precomputed K_f panels state different force numbers for different K_f.
 
 The pages come from the session's book build (``built_html``, ``book_url`` in tests/schedule.py).
+The tests of the reaching chapter's page share one load of it, and so do those of the simulation
+chapter's (``module_page``, tests/browser/conftest.py): each test moves the controls of its own
+explorer or grid only, and the others read other parts of the page.
 """
 
 from __future__ import annotations
@@ -26,11 +29,12 @@ import pytest
 pytestmark = [pytest.mark.book, pytest.mark.browser]
 
 EXPLORER_PAGE = "book/08_reaching_time.html"
+SIMULATION_PAGE = "book/09_simulation.html"
 POSE_PAGE = "book/01_problem.html"
 #: The pages whose kernel explorers have a twin run in the browser, and the kernel explorer's root.
 BROWSER_PAGES = {
     "book/08_reaching_time.html": ".dualarm-reaching-explorer",
-    "book/09_simulation.html": ".dualarm-explorer",
+    SIMULATION_PAGE: ".dualarm-explorer",
 }
 MAX_PAGE_BYTES = 10_000_000
 REDRAW_CEILING_MS = 1000.0  # the budget is 100 ms; a generous ceiling for a loaded machine
@@ -52,75 +56,75 @@ def _status(root) -> str:
     return root.locator(".dualarm-status").inner_text()
 
 
-def test_static_explorer_hooks_status_and_switch_latency(offline_page, built_html, book_url):
+def test_static_explorer_hooks_status_and_switch_latency(module_page, built_html):
     assert (built_html / EXPLORER_PAGE).exists()
-    with offline_page(f"{book_url.rstrip('/')}/{EXPLORER_PAGE}") as page:
-        root = _wait_explorer(page)
-        sliders = root.locator('input[type="range"]')
-        labels = [sliders.nth(i).get_attribute("aria-label") for i in range(sliders.count())]
-        assert [lab[0] for lab in labels] == ["R", "ε", "Δ"], labels
-        for i in range(3):
-            assert int(sliders.nth(i).get_attribute("max")) >= 4  # at least 5 values each
-        first = _status(root)
-        # the sliders start at the paper's values, and the line says so
-        for words in (
-            "R × 1 (the paper's; λ_min(R) = 1000)",
-            "ε = 1 (the paper's),",
-            "Δ × 1 (the paper's):",
-            "max |e_x|",
-            "max |f_n − f_nd|",
-            "time to enter the layer",
-        ):
-            assert words in first, (words, first)
-        assert "t_max (26)" in first
-        # Steps of the eps slider, each timed from the input event to the redrawn canvases
-        # (the uPlot commit runs in a microtask) and to the next animation frame.
-        times = page.evaluate(
-            """async (root) => {
-              const inp = root.querySelectorAll('input[type="range"]')[1];
-              const out = [];
-              for (let k = 0; k < 12; k++) {
-                inp.value = String((k + 2) % 5);
-                const t0 = performance.now();
-                inp.dispatchEvent(new Event('input', {bubbles: true}));
-                await Promise.resolve();
-                await new Promise(r => setTimeout(r, 0));
-                const t1 = performance.now();
-                await new Promise(r => requestAnimationFrame(() => r()));
-                out.push([t1 - t0, performance.now() - t0]);
-                await new Promise(r => setTimeout(r, 30));
-              }
-              return out;
-            }""",
-            root.element_handle(),
-        )
-        redraw = statistics.median(t[0] for t in times)
-        frame = statistics.median(t[1] for t in times)
-        print(
-            f"\nstatic explorer, slider step: redrawn in {redraw:.1f} ms (median of 12, "
-            f"max {max(t[0] for t in times):.1f}); input to next animation frame "
-            f"{frame:.1f} ms (median)"
-        )
-        assert redraw <= REDRAW_CEILING_MS
-        assert frame <= FRAME_CEILING_MS
-        last = _status(root)
-        assert last != first and "ε = 100 (paper: 1)," in last  # the last: index 13 % 5 = 3
-        assert page.outside == []
+    page = module_page(EXPLORER_PAGE)
+    root = _wait_explorer(page)
+    sliders = root.locator('input[type="range"]')
+    labels = [sliders.nth(i).get_attribute("aria-label") for i in range(sliders.count())]
+    assert [lab[0] for lab in labels] == ["R", "ε", "Δ"], labels
+    for i in range(3):
+        assert int(sliders.nth(i).get_attribute("max")) >= 4  # at least 5 values each
+    first = _status(root)
+    # the sliders start at the paper's values, and the line says so
+    for words in (
+        "R × 1 (the paper's; λ_min(R) = 1000)",
+        "ε = 1 (the paper's),",
+        "Δ × 1 (the paper's):",
+        "max |e_x|",
+        "max |f_n − f_nd|",
+        "time to enter the layer",
+    ):
+        assert words in first, (words, first)
+    assert "t_max (26)" in first
+    # Steps of the eps slider, each timed from the input event to the redrawn canvases
+    # (the uPlot commit runs in a microtask) and to the next animation frame.
+    times = page.evaluate(
+        """async (root) => {
+          const inp = root.querySelectorAll('input[type="range"]')[1];
+          const out = [];
+          for (let k = 0; k < 12; k++) {
+            inp.value = String((k + 2) % 5);
+            const t0 = performance.now();
+            inp.dispatchEvent(new Event('input', {bubbles: true}));
+            await Promise.resolve();
+            await new Promise(r => setTimeout(r, 0));
+            const t1 = performance.now();
+            await new Promise(r => requestAnimationFrame(() => r()));
+            out.push([t1 - t0, performance.now() - t0]);
+            await new Promise(r => setTimeout(r, 30));
+          }
+          return out;
+        }""",
+        root.element_handle(),
+    )
+    redraw = statistics.median(t[0] for t in times)
+    frame = statistics.median(t[1] for t in times)
+    print(
+        f"\nstatic explorer, slider step: redrawn in {redraw:.1f} ms (median of 12, "
+        f"max {max(t[0] for t in times):.1f}); input to next animation frame "
+        f"{frame:.1f} ms (median)"
+    )
+    assert redraw <= REDRAW_CEILING_MS
+    assert frame <= FRAME_CEILING_MS
+    last = _status(root)
+    assert last != first and "ε = 100 (paper: 1)," in last  # the last: index 13 % 5 = 3
+    assert page.outside == []
 
 
-def test_static_explorer_page_weight(offline_page, built_html, book_url):
-    with offline_page(f"{book_url.rstrip('/')}/{EXPLORER_PAGE}") as page:
-        _wait_explorer(page)
-        page.wait_for_load_state("networkidle")
-        sizes = page.evaluate(
-            """() => {
-              const nav = performance.getEntriesByType('navigation')[0];
-              const res = performance.getEntriesByType('resource');
-              const own = res.filter(r => !new URL(r.name).pathname.includes('/_static/'));
-              const sum = (xs) => xs.reduce((a, r) => a + r.decodedBodySize, 0);
-              return [nav.decodedBodySize, sum(own), sum(res)];
-            }"""
-        )
+def test_static_explorer_page_weight(module_page, built_html):
+    page = module_page(EXPLORER_PAGE)
+    _wait_explorer(page)
+    page.wait_for_load_state("networkidle")
+    sizes = page.evaluate(
+        """() => {
+          const nav = performance.getEntriesByType('navigation')[0];
+          const res = performance.getEntriesByType('resource');
+          const own = res.filter(r => !new URL(r.name).pathname.includes('/_static/'));
+          const sum = (xs) => xs.reduce((a, r) => a + r.decodedBodySize, 0);
+          return [nav.decodedBodySize, sum(own), sum(res)];
+        }"""
+    )
     html_bytes = (built_html / EXPLORER_PAGE).stat().st_size
     own, total = sizes[0] + sizes[1], sizes[0] + sizes[2]
     print(
@@ -163,36 +167,36 @@ def test_every_enabled_control_changes_what_the_reader_sees(page_visits):
     assert dead == []
 
 
-def test_browser_twins_replace_the_kernel_explorers(offline_page, built_html, book_url):
+def test_browser_twins_replace_the_kernel_explorers(module_page):
     """On the pages of the reaching and the gain explorer the browser twin runs (its first run
     drawn), no control of it is disabled or inert, the kernel's explorer is not shown, and the
     note above says that the run happens in the reader's browser."""
     for rel, kernel in BROWSER_PAGES.items():
-        with offline_page(f"{book_url.rstrip('/')}/{rel}", timeout=120_000) as page:
-            page.wait_for_function(
-                "() => { const r = document.querySelector('.dualarm-browser-explorer');"
-                " return r && !r.hidden && r.dataset.revision; }",
-                timeout=120_000,
-            )
-            page.locator(kernel).first.wait_for(state="attached", timeout=60_000)
-            facts = page.evaluate(
-                """(kernel) => {
-                  const twin = document.querySelector('.dualarm-browser-explorer');
-                  const ctl = [...twin.querySelectorAll('input, button')];
-                  const note = twin.closest('.cell').previousElementSibling;
-                  return {controls: ctl.length,
-                          off: ctl.filter(c => c.disabled || c.closest('[inert]')).length,
-                          kernelShown: document.querySelector(kernel).offsetParent !== null,
-                          status: twin.querySelector('.dualarm-status').innerText,
-                          note: note ? note.innerText : ''};
-                }""",
-                kernel,
-            )
-            assert facts["controls"] >= 4 and facts["off"] == 0, (rel, facts)
-            assert not facts["kernelShown"], (rel, facts)
-            assert facts["status"].startswith("✓ ok: the paper's"), (rel, facts)
-            assert "runs in your browser" in facts["note"], (rel, facts)
-            assert page.outside == []
+        page = module_page(rel)
+        page.wait_for_function(
+            "() => { const r = document.querySelector('.dualarm-browser-explorer');"
+            " return r && !r.hidden && r.dataset.revision; }",
+            timeout=120_000,
+        )
+        page.locator(kernel).first.wait_for(state="attached", timeout=60_000)
+        facts = page.evaluate(
+            """(kernel) => {
+              const twin = document.querySelector('.dualarm-browser-explorer');
+              const ctl = [...twin.querySelectorAll('input, button')];
+              const note = twin.closest('.cell').previousElementSibling;
+              return {controls: ctl.length,
+                      off: ctl.filter(c => c.disabled || c.closest('[inert]')).length,
+                      kernelShown: document.querySelector(kernel).offsetParent !== null,
+                      status: twin.querySelector('.dualarm-status').innerText,
+                      note: note ? note.innerText : ''};
+            }""",
+            kernel,
+        )
+        assert facts["controls"] >= 4 and facts["off"] == 0, (rel, facts)
+        assert not facts["kernelShown"], (rel, facts)
+        assert facts["status"].startswith("✓ ok: the paper's"), (rel, facts)
+        assert "runs in your browser" in facts["note"], (rel, facts)
+        assert page.outside == []
 
 
 def test_pose_slider_draws_every_pose_in_the_browser(offline_page, built_html, book_url):
@@ -223,36 +227,36 @@ def test_pose_slider_draws_every_pose_in_the_browser(offline_page, built_html, b
         assert page.outside == []
 
 
-def test_gain_explorer_shows_its_build_time_dashboard(offline_page, built_html, book_url):
+def test_gain_explorer_shows_its_build_time_dashboard(module_page):
     """The live explorer's dashboard (an anywidget drawn by uPlot) renders in the static book
     from the vendored anywidget front end: eight charts of the build-time run, no request out."""
-    with offline_page(f"{book_url.rstrip('/')}/book/09_simulation.html") as page:
-        page.wait_for_function(
-            "() => { const b = document.querySelector('.dualarm-explorer .dualarm-live-dashboard');"
-            " return b && b.dataset.revision && b.querySelectorAll('canvas').length === 8; }",
-            timeout=120_000,
-        )
-        board = page.locator(".dualarm-explorer .dualarm-live-dashboard").first
-        title = board.locator(".dld-title").inner_text()
-        assert title.startswith("Gain explorer (the paper's gains): completed"), title
-        assert "Dashboard of one closed-loop run" in board.get_attribute("aria-label")
-        assert page.outside == []
+    page = module_page(SIMULATION_PAGE)
+    page.wait_for_function(
+        "() => { const b = document.querySelector('.dualarm-explorer .dualarm-live-dashboard');"
+        " return b && b.dataset.revision && b.querySelectorAll('canvas').length === 8; }",
+        timeout=120_000,
+    )
+    board = page.locator(".dualarm-explorer .dualarm-live-dashboard").first
+    title = board.locator(".dld-title").inner_text()
+    assert title.startswith("Gain explorer (the paper's gains): completed"), title
+    assert "Dashboard of one closed-loop run" in board.get_attribute("aria-label")
+    assert page.outside == []
 
 
-def test_kf_panels_state_their_own_force_numbers(offline_page, built_html, book_url):
-    with offline_page(f"{book_url.rstrip('/')}/book/09_simulation.html") as page:
-        grid = page.locator(".dualarm-static-grid").first
-        grid.wait_for(state="visible", timeout=60_000)
-        handle = grid.locator(".noUi-handle").first
-        lines = []
-        for step in range(4):  # K_f = 0.02 (the paper's, shown first), 0.045, 0.05, 0.2
-            if step:
-                handle.focus()
-                page.keyboard.press("ArrowRight")
-                page.wait_for_timeout(300)
-            shown = grid.locator(".dualarm-status-line").filter(visible=True)
-            lines.append(" ".join(t for t in shown.all_inner_texts() if t.strip()))
-        assert lines[0].startswith("✓ ok: the paper's R_f"), lines
-        assert all("max |f_n − f_nd| =" in line for line in lines), lines
-        assert len(set(lines)) == 4, lines
-        assert page.outside == []
+def test_kf_panels_state_their_own_force_numbers(module_page):
+    page = module_page(SIMULATION_PAGE)
+    grid = page.locator(".dualarm-static-grid").first
+    grid.wait_for(state="visible", timeout=60_000)
+    handle = grid.locator(".noUi-handle").first
+    lines = []
+    for step in range(4):  # K_f = 0.02 (the paper's, shown first), 0.045, 0.05, 0.2
+        if step:
+            handle.focus()
+            page.keyboard.press("ArrowRight")
+            page.wait_for_timeout(300)
+        shown = grid.locator(".dualarm-status-line").filter(visible=True)
+        lines.append(" ".join(t for t in shown.all_inner_texts() if t.strip()))
+    assert lines[0].startswith("✓ ok: the paper's R_f"), lines
+    assert all("max |f_n − f_nd| =" in line for line in lines), lines
+    assert len(set(lines)) == 4, lines
+    assert page.outside == []

@@ -19,12 +19,13 @@ pytestmark = [pytest.mark.book, pytest.mark.browser]
 PAGE = "book/14_wall_transfer.html"
 
 
-@pytest.fixture
-def page(offline_page, built_html, book_url):
-    """The chapter page, offline: see ``open_offline_page`` in tests/chromium.py."""
+@pytest.fixture(scope="module")
+def page(module_page, built_html):
+    """The chapter page, offline (tests/browser/conftest.py), loaded once for this module's
+    tests: the explorer's sliders are moved by one, which the other (the kernel's hidden
+    sliders) does not read."""
     assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
-    with offline_page(f"{book_url.rstrip('/')}/{PAGE}", timeout=120_000) as pg:
-        yield pg
+    return module_page(PAGE)
 
 
 def _wait_text(page, element, text: str) -> None:
