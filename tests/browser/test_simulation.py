@@ -1,6 +1,7 @@
 """Browser tests of the simulation chapter's built page (book/09_simulation.md), offline.
 
-* the recorded 3D replay shows a canvas and its playback time advances, with no Python server;
+* the recorded 3D replay is closed until opened; opened, it shows a canvas and its playback time
+  advances, with no Python server;
 * the static grid switches between its precomputed runs in the browser (no kernel);
 * no request (http or websocket) leaves 127.0.0.1.
 
@@ -41,7 +42,15 @@ def _play_time(frame) -> float:
 
 
 def test_replay_canvas_plays_offline(page):
-    frame = page.frame_locator("iframe.dualarm-replay")
+    # closed until the reader opens it: the player draws nothing while its block is closed
+    box = page.locator("details.dualarm-replay-box")
+    assert box.count() == 1 and not box.evaluate("el => el.open")
+    assert not page.locator("iframe.dualarm-replay").is_visible()
+    box.locator("summary").click()
+    box.scroll_into_view_if_needed()  # the player starts when its frame comes into view
+    frame = page.frame_locator("iframe.dualarm-replay").frame_locator(
+        "iframe.dualarm-replay-player"
+    )
     canvas = frame.locator("canvas").first
     canvas.wait_for(state="visible", timeout=30_000)
     box = canvas.bounding_box()

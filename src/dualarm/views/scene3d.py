@@ -26,12 +26,14 @@ from __future__ import annotations
 import contextlib
 import html as _html
 import io
+import json
 import math
 import threading
 
 import numpy as np
 from IPython.display import HTML, IFrame
 
+from dualarm.base import validate as _validate
 from dualarm.model.params import System
 from dualarm.sim.result import SimResult
 from dualarm.views import style
@@ -442,16 +444,46 @@ def recording_html(
         stop_server(server)
 
 
-def show_recording(result: SimResult, height: int = 460, **kwargs):
-    """An IPython HTML object: an iframe (srcdoc) playing :func:`recording_html` of ``result``.
+#: The replay's frame: a small page that carries the player's page (:func:`recording_html`) as
+#: a string and starts it, in a frame of its own, when the frame first comes into the reader's
+#: view (and only then: the player's playback timers run whether it is seen or not).
+_PLAYER_ON_VIEW = """<!doctype html><html><head><meta charset="utf-8"><style>
+html, body {{ margin: 0; height: 100%; }}
+iframe {{ border: 0; width: 100%; height: 100%; display: block; }}
+</style></head><body><script>
+const player = {page};
+new IntersectionObserver((seen, observer) => {{
+  if (!seen.some((e) => e.isIntersecting)) return;
+  observer.disconnect();
+  const frame = document.createElement('iframe');
+  frame.className = 'dualarm-replay-player';
+  frame.title = '3D replay player';
+  frame.srcdoc = player;
+  document.body.append(frame);
+}}).observe(document.documentElement);
+</script></body></html>"""
 
-    Display it as a cell's last line; the static book keeps it and replays it offline.
+
+def show_recording(result: SimResult, height: int = 460, *, open: bool = False, **kwargs):
+    """An IPython HTML object: the 3D replay (:func:`recording_html` of ``result``) in an iframe,
+    inside a ``<details>`` block that the reader opens.
+
+    Display it as a cell's last line; the static book keeps it and replays it offline. The
+    player plays on timers and draws a WebGL frame at every animation frame, which costs a
+    browser without a GPU about half a core for as long as the page is open. So it starts only
+    when its frame first comes into view (:data:`_PLAYER_ON_VIEW`), and the block is closed
+    until the reader opens it (``open=True`` opens it at once): a page whose replay is never
+    looked at plays nothing.
     """
-
-    page = _html.escape(recording_html(result, **kwargs), quote=True)
-    # Wrapped in a div: IPython warns about a bare <iframe> in HTML.
+    _validate.instance(open, "open", bool)
+    page = recording_html(result, **kwargs)
+    # a JavaScript string inside a <script>: "</" would end the script, "<!--" alter its parsing
+    literal = json.dumps(page, ensure_ascii=False).replace("</", "<\\/").replace("<!--", "<\\!--")
+    frame = _html.escape(_PLAYER_ON_VIEW.format(page=literal), quote=True)
     return HTML(
-        f'<div class="dualarm-replay-box"><iframe class="dualarm-replay" title="3D replay" '
-        f'srcdoc="{page}" width="100%" height="{height}" style="border:1px solid #ddd">'
-        "</iframe></div>"
+        f'<details class="dualarm-replay-box"{" open" if open else ""}>'
+        "<summary>3D replay of the run (a WebGL player: drag to orbit, scroll to zoom)"
+        "</summary>"
+        f'<iframe class="dualarm-replay" title="3D replay" srcdoc="{frame}" width="100%" '
+        f'height="{height}" style="border:1px solid #ddd"></iframe></details>'
     )

@@ -11,6 +11,8 @@
 
 from __future__ import annotations
 
+import html
+import json
 import math
 import re
 import socket
@@ -31,6 +33,7 @@ from dualarm.views.scene3d import (
     iframe,
     record,
     recording_html,
+    show_recording,
     start_server,
 )
 
@@ -178,6 +181,26 @@ def test_recording_html_is_self_contained(result):
     assert "window.__VISER_EMBED_DATA__" in page
     urls = set(re.findall(r"https?://[a-zA-Z0-9.-]+", page))
     assert all("www.w3.org" in u for u in urls), sorted(urls)[:5]
+
+
+def test_show_recording_is_a_closed_block_that_plays_on_view(result):
+    """The replay sits in a closed <details>, named by its summary; its frame carries the
+    player's page as a JavaScript string (no "</" in it, which would end the script) and starts
+    it when the frame comes into view."""
+    closed = show_recording(result, height=300, fps=10.0).data
+    assert closed.startswith('<details class="dualarm-replay-box">')
+    assert re.search(r"<summary>3D replay of the run[^<]+</summary><iframe ", closed)
+    assert 'height="300"' in closed
+    frame = html.unescape(re.search(r'srcdoc="([^"]*)"', closed).group(1))
+    literal = re.search(r"const player = (.*);\nnew IntersectionObserver", frame, re.S).group(1)
+    assert "</" not in literal and "<!--" not in literal
+    player = json.loads(literal)
+    assert "window.__VISER_EMBED_DATA__" in player and player.startswith("<")
+    assert "frame.srcdoc = player" in frame and ".isIntersecting" in frame
+    opened = show_recording(result, fps=10.0, open=True).data
+    assert opened.startswith('<details class="dualarm-replay-box" open>')
+    with pytest.raises(TypeError, match="open"):
+        show_recording(result, open="yes")
 
 
 def test_iframe_points_at_the_local_server(server):
