@@ -125,6 +125,15 @@ _TWINNED = """el => {
 }"""
 
 
+def _wait_for_player(box) -> None:
+    """The 3D replay's player (dualarm.views.scene3d.show_recording) starts when its frame comes
+    into view: wait for its canvas, and for the first frames to be drawn."""
+    frame = box.query_selector("iframe.dualarm-replay").content_frame()
+    player = frame.wait_for_selector(".dualarm-replay-player", timeout=120_000).content_frame()
+    player.wait_for_selector("canvas", state="visible", timeout=120_000)
+    player.wait_for_timeout(1500)
+
+
 def _freeze(page, report: PageReport) -> None:
     """Replace every widget and replay by a screenshot of itself (or drop an empty one)."""
     for handle in page.query_selector_all(WIDGETS):
@@ -133,6 +142,8 @@ def _freeze(page, report: PageReport) -> None:
             report.twins += 1
             continue
         handle.scroll_into_view_if_needed()
+        if handle.evaluate("el => el.matches('.dualarm-replay-box')"):
+            _wait_for_player(handle)
         box = handle.bounding_box()
         if box is None or box["width"] < 4 or box["height"] < 4:
             handle.evaluate("el => el.remove()")

@@ -52,8 +52,9 @@ def test_replay_canvas_plays_offline(page):
         "iframe.dualarm-replay-player"
     )
     canvas = frame.locator("canvas").first
-    canvas.wait_for(state="visible", timeout=30_000)
-    box = canvas.bounding_box()
+    # the player boots once opened (a 0.9 MB page, WebGL in software): slow on a busy machine
+    canvas.wait_for(state="visible", timeout=120_000)
+    box = canvas.bounding_box(timeout=120_000)
     assert box and box["width"] > 200 and box["height"] > 200
     # The playback bar's time field advances on its own (the recording loops every ~8 s).
     times = [_play_time(frame)]
