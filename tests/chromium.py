@@ -25,7 +25,26 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
     "--no-first-run",
+    # No host name resolves but 127.0.0.1's: a request to another host fails at once, and
+    # record_outside() lists it. (The pages are guarded by listening, not by routing: with a
+    # route, playwright turns the context's HTTP cache off, and every page load then fetched and
+    # compiled the same scripts, MathJax and the widget manager, again.)
+    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
+
+
+def record_outside(context) -> list[str]:
+    """The list to which every request of ``context`` to a host other than 127.0.0.1 (http,
+    https) is appended from now on (such a request fails: see :data:`CHROMIUM_ARGS`)."""
+    outside: list[str] = []
+
+    def request(r) -> None:
+        url = urlparse(r.url)
+        if url.scheme in ("http", "https") and url.hostname != "127.0.0.1":
+            outside.append(r.url)
+
+    context.on("request", request)
+    return outside
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -77,27 +96,19 @@ def open_offline_page(
 ):
     """A new browser context and page at ``url`` that may not leave 127.0.0.1.
 
-    Every request to another host is aborted and its URL appended to ``page.outside``; so is
+    Every request to another host fails and its URL is appended to ``page.outside``; so is
     every websocket the page opens (a page of the static book opens none: it has no kernel),
     or, with ``local_websockets``, every websocket to another host (JupyterLab talks to its
     kernels over websockets on 127.0.0.1). Yields the page; the context is closed afterwards.
     """
     ctx = browser.new_context(viewport=viewport or {"width": 1200, "height": 900})
     try:
-        outside: list[str] = []
-
-        def route(r):
-            if urlparse(r.request.url).hostname not in ("127.0.0.1", None):
-                outside.append(r.request.url)
-                r.abort()
-            else:
-                r.continue_()
+        outside = record_outside(ctx)
 
         def websocket(ws):
             if not local_websockets or urlparse(ws.url).hostname != "127.0.0.1":
                 outside.append(ws.url)
 
-        ctx.route("**/*", route)
         page = ctx.new_page()
         page.on("websocket", websocket)
         page.outside = outside  # type: ignore[attr-defined]

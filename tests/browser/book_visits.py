@@ -43,7 +43,7 @@ from pathlib import Path
 from urllib.parse import unquote, urlparse
 
 from tests import ROOT
-from tests.chromium import CHROMIUM, CHROMIUM_ARGS
+from tests.chromium import CHROMIUM, CHROMIUM_ARGS, record_outside
 
 #: axe-core, vendored by tools/vendor_assets.py (kept out of the built book's static files).
 AXE_JS = ROOT / "_vendor" / "axe-core" / "axe.min.js"
@@ -312,7 +312,7 @@ class PageVisit:
     images: int = 0
     widgets: int = 0
     controls: list[Control] = field(default_factory=list)
-    outside: list[str] = field(default_factory=list)  # requests to other hosts (aborted)
+    outside: list[str] = field(default_factory=list)  # requests to other hosts (failed)
     seconds: float = 0.0  # the visit's wall time
     #: What the page loads, file by file (path under the book: bytes), the page itself included.
     loads: dict[str, int] = field(default_factory=dict)
@@ -408,7 +408,7 @@ class _Tab:
         page.on("pageerror", lambda e: self._add(f"page error: {e}"))
         page.on("response", lambda r: r.status >= 400 and self._add(f"HTTP {r.status}: {r.url}"))
         page.on(
-            "requestfailed",  # requests to other hosts are reported by the route guard instead
+            "requestfailed",  # requests to other hosts are reported in the context's outside list
             lambda r: (
                 urlparse(r.url).hostname in LOCAL_HOSTS
                 and self._add(f"request failed: {r.url} {r.failure}")
@@ -442,7 +442,7 @@ def loaded_files(urls: list[str], html: Path, base_url: str) -> dict[str, int]:
 
 
 def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str = "") -> PageVisit:
-    """Open ``url`` in ``tab`` (whose context's route guard collects ``outside``), inspect the
+    """Open ``url`` in ``tab`` (whose context lists ``outside``), inspect the
     page (and, with ``html``, the book's folder served at ``base_url``, what it loads), run
     axe-core on it, list the alt text of its output images, probe its layout at 400 px, then
     try each of its enabled controls at 1200 px (see the module docstring for the order)."""
@@ -473,22 +473,10 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
 
 
 def guarded_context(browser):
-    """A new context (:data:`WIDE`) whose requests to other hosts are aborted and listed in
-    ``outside``."""
+    """A new context (:data:`WIDE`) whose requests to other hosts fail and are listed in
+    ``outside`` (:func:`tests.chromium.record_outside`)."""
     ctx = browser.new_context(viewport=dict(WIDE))
-    ctx.outside = []
-
-    def guard(route):
-        url = route.request.url
-        if urlparse(url).scheme in ("http", "https", "ws", "wss") and (
-            urlparse(url).hostname not in LOCAL_HOSTS
-        ):
-            ctx.outside.append(url)
-            route.abort()
-        else:
-            route.continue_()
-
-    ctx.route("**/*", guard)
+    ctx.outside = record_outside(ctx)
     return ctx
 
 

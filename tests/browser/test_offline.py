@@ -37,7 +37,7 @@ def test_every_page_works_offline(page_visits):
 
 @pytest.fixture(scope="module")
 def context(browser):
-    """A context whose requests to other hosts are aborted and listed in ``outside``."""
+    """A context whose requests to other hosts fail and are listed in ``outside``."""
     ctx = guarded_context(browser)
     yield ctx
     ctx.close()
@@ -55,3 +55,24 @@ def test_vendored_viser_client_loads_offline(context, book_url):
         page.close()
     assert not context.outside[start:], context.outside[start:]
     assert title is not None
+
+
+def test_a_request_to_another_host_fails_and_is_listed(context):
+    """The guard of every page: a request to another host is listed, and fails (no host name
+    but 127.0.0.1's resolves in the suite's Chromium), while the HTTP cache stays on."""
+    start = len(context.outside)
+    page = context.new_page()
+    failed: list[str] = []
+    page.on("requestfailed", lambda r: failed.append(r.url))
+    try:
+        page.set_content(
+            '<img src="http://example.org/a.png">'
+            "<script>fetch('https://cdn.example.net/x.js').catch(() => {})</script>"
+        )
+        page.wait_for_function("() => document.images[0].complete", timeout=30_000)
+        page.wait_for_timeout(500)
+    finally:
+        page.close()
+    wanted = {"http://example.org/a.png", "https://cdn.example.net/x.js"}
+    assert set(context.outside[start:]) == wanted
+    assert wanted <= set(failed)
