@@ -24,28 +24,38 @@ def _open(offline_page, built_html, book_url, page: str):
     )
 
 
-def test_theorem_1_is_rendered_numbered_with_its_anchor(offline_page, built_html, book_url):
-    with _open(offline_page, built_html, book_url, THEOREM_PAGE) as page:
-        box = page.locator("div.proof.theorem").first
-        box.wait_for(state="visible", timeout=30_000)
-        title = box.locator("p.admonition-title").first.inner_text()
-        assert title.startswith("Theorem 1"), title
-        assert box.get_attribute("id") == "thm-1"  # the anchor references point at
-        assert "reached at a time" in box.inner_text()
-        assert page.outside == []
-
-
-def test_reference_from_another_chapter_links_to_theorem_1(offline_page, built_html, book_url):
+@pytest.fixture(scope="module")
+def theorem_page(offline_page, built_html, book_url):
+    """The theorem's page, reached by a click on the first reference to Theorem 1 in the
+    reaching-time chapter (the page loads once for both tests of it): (page, the link's text)."""
+    assert (built_html / THEOREM_PAGE).exists(), f"the book build has no {THEOREM_PAGE}"
     with _open(offline_page, built_html, book_url, CITING_PAGE) as page:
         links = page.locator("a[href$='07_vsc_law.html#thm-1']")
         links.first.wait_for(state="attached", timeout=30_000)
-        assert "Theorem 1" in links.first.inner_text()
+        text = links.first.inner_text()
         links.first.click()
-        page.wait_for_url("**/07_vsc_law.html#thm-1", timeout=60_000)
-        target = page.locator("div.proof.theorem#thm-1")
-        target.wait_for(state="visible", timeout=60_000)
-        assert target.locator("p.admonition-title").inner_text().startswith("Theorem 1")
-        assert page.outside == []
+        page.wait_for_url("**/07_vsc_law.html#thm-1", wait_until="domcontentloaded", timeout=60_000)
+        yield page, text
+
+
+def test_theorem_1_is_rendered_numbered_with_its_anchor(theorem_page):
+    page, _ = theorem_page
+    box = page.locator("div.proof.theorem").first
+    box.wait_for(state="visible", timeout=30_000)
+    title = box.locator("p.admonition-title").first.inner_text()
+    assert title.startswith("Theorem 1"), title
+    assert box.get_attribute("id") == "thm-1"  # the anchor references point at
+    assert "reached at a time" in box.inner_text()
+    assert page.outside == []
+
+
+def test_reference_from_another_chapter_links_to_theorem_1(theorem_page):
+    page, text = theorem_page
+    assert "Theorem 1" in text
+    target = page.locator("div.proof.theorem#thm-1")
+    target.wait_for(state="visible", timeout=60_000)
+    assert target.locator("p.admonition-title").inner_text().startswith("Theorem 1")
+    assert page.outside == []
 
 
 def test_properties_keep_the_paper_numbers_and_property_5_has_a_proof(

@@ -42,38 +42,64 @@ def _open(offline_page, book_url, rel):
     return offline_page(f"{book_url.rstrip('/')}/{rel}", viewport=VIEWPORT, timeout=TIMEOUT)
 
 
-def test_func_roles_in_docstrings_are_links(offline_page, built_html, book_url):
-    with _open(offline_page, book_url, "book/api/dualarm.sim.html") as page:
-        # the loop module docstring's :func:`simulate` and :class:`dualarm.sim.result.SimResult`
-        assert page.locator('a[href="#dualarm.sim.loop.simulate"] code.py-func').count() >= 1
-        assert page.locator('a[href="#dualarm.sim.result.SimResult"] code.py-class').count() >= 1
-        text = page.locator("article").inner_text()
-        assert ":func:" not in text and ":class:" not in text
+# What the role and Gains tests read of their pages (playwright's "visible": rendered, with a box).
+_FACTS = """() => {
+  const shown = (e) => !!e && e.checkVisibility({visibilityProperty: true})
+    && e.getBoundingClientRect().width > 0 && e.getBoundingClientRect().height > 0;
+  const count = (sel) => document.querySelectorAll(sel).length;
+  const gains = {};
+  for (const name of ['Delta_vector', 'R_matrix', 'precision_band']) {
+    const e = document.getElementById(`dualarm.control.gains.Gains.${name}`);
+    gains[name] = {shown: shown(e), text: e ? e.innerText : ''};
+  }
+  return {funcLinks: count('a[href="#dualarm.sim.loop.simulate"] code.py-func'),
+          classLinks: count('a[href="#dualarm.sim.result.SimResult"] code.py-class'),
+          article: document.querySelector('article').innerText, gains,
+          toc: count('#pst-page-toc-nav a'),
+          tocShown: shown(document.querySelector('#pst-page-toc-nav a'))};
+}"""
 
 
-def test_gains_properties_are_documented(offline_page, built_html, book_url):
-    with _open(offline_page, book_url, "book/api/dualarm.control.html") as page:
-        for name in ("Delta_vector", "R_matrix", "precision_band"):
-            entry = page.locator(f'[id="dualarm.control.gains.Gains.{name}"]')
-            assert entry.is_visible(), name
-            assert "property" in entry.inner_text(), name
-
-
-def test_api_pages_have_contents_and_do_not_overflow(offline_page, built_html, book_url):
+@pytest.fixture(scope="module")
+def api_pages(offline_page, built_html, book_url) -> dict:
+    """{page name: (what :data:`_FACTS` reads, what :data:`_OVERFLOW` finds)} of every API page
+    (``book/api/dualarm*.html``), each loaded once, one after the other, at 1300 px."""
     pages = sorted(p.name for p in (built_html / "book" / "api").glob("dualarm*.html"))
+    out = {}
+    with _open(offline_page, book_url, "book/api/index.html") as page:
+        for name in pages:
+            page.goto(f"{book_url.rstrip('/')}/book/api/{name}", timeout=TIMEOUT)
+            out[name] = (page.evaluate(_FACTS), page.evaluate(_OVERFLOW))
+        assert page.outside == []
+    return out
+
+
+def test_func_roles_in_docstrings_are_links(api_pages):
+    facts, _ = api_pages["dualarm.sim.html"]
+    # the loop module docstring's :func:`simulate` and :class:`dualarm.sim.result.SimResult`
+    assert facts["funcLinks"] >= 1
+    assert facts["classLinks"] >= 1
+    assert ":func:" not in facts["article"] and ":class:" not in facts["article"]
+
+
+def test_gains_properties_are_documented(api_pages):
+    facts, _ = api_pages["dualarm.control.html"]
+    for name, entry in facts["gains"].items():
+        assert entry["shown"], name
+        assert "property" in entry["text"], name
+
+
+def test_api_pages_have_contents_and_do_not_overflow(api_pages):
+    pages = sorted(api_pages)
     # one page per subpackage, each built from its source in book/api/
     sources = sorted(f"{p.stem}.html" for p in (ROOT / "book" / "api").glob("dualarm*.md"))
     assert len(sources) >= 10 and pages == sources, (pages, sources)
     problems = {}
-    with _open(offline_page, book_url, "book/api/index.html") as page:
-        for name in pages:
-            page.goto(f"{book_url.rstrip('/')}/book/api/{name}", timeout=TIMEOUT)
-            toc = page.locator("#pst-page-toc-nav a")
-            if toc.count() < 1 or not toc.first.is_visible():
-                problems[name] = ["no visible on-page contents"]
-            over = page.evaluate(_OVERFLOW)
-            if over:
-                problems.setdefault(name, []).extend(over[:5])
+    for name, (facts, over) in api_pages.items():
+        if facts["toc"] < 1 or not facts["tocShown"]:
+            problems[name] = ["no visible on-page contents"]
+        if over:
+            problems.setdefault(name, []).extend(over[:5])
     assert not problems, problems
 
 
