@@ -470,10 +470,10 @@ def show_recording(result: SimResult, height: int = 460, *, open: bool = False, 
 
     Display it as a cell's last line; the static book keeps it and replays it offline. The
     player plays on timers and draws a WebGL frame at every animation frame, which costs a
-    browser without a GPU about half a core for as long as the page is open. So it starts only
-    when its frame first comes into view (:data:`_PLAYER_ON_VIEW`), and the block is closed
-    until the reader opens it (``open=True`` opens it at once): a page whose replay is never
-    looked at plays nothing.
+    browser without a GPU about half a core for as long as the page is open. So a small page in
+    the frame starts the player only when the frame first comes into view, and the block is
+    closed until the reader opens it (``open=True`` opens it at once): a page whose replay is
+    never looked at plays nothing.
     """
     _validate.instance(open, "open", bool)
     page = recording_html(result, **kwargs)
