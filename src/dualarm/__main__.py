@@ -151,6 +151,9 @@ def precompile_parts(steps: list[Step], n: int) -> list[list[Step]]:
     """``steps`` split into ``n`` parts for ``n`` processes: whole groups (:attr:`Step.group`),
     the heaviest group first into the lightest part so far (by :attr:`Step.weight`), each part
     in the steps' order. Parts may be empty (fewer groups than processes)."""
+    _validate.instance(steps, "steps", (list, tuple))
+    for step in steps:
+        _validate.instance(step, "steps entry", Step)
     n = _validate.integer(n, "n", lo=1, hi=64)
     groups: dict[str, list[Step]] = {}
     for step in steps:
