@@ -19,9 +19,9 @@ import numpy as np
 from dualarm.base import validate as _validate
 from dualarm.base.cold_start import compile_notice
 from dualarm.sim.loop import controller_data, initial_plant_state, plant_data
-from dualarm.sim.period import SliceRunner, slice_samples
 from dualarm.sim.result import ROW_WIDTH, SimResult, result_from_rows, sample_count
 from dualarm.sim.scenario import Scenario, desired_force_kernel
+from dualarm.sim.slices import SliceRunner, slice_samples
 
 __all__ = [
     "simulate_batch",

@@ -42,9 +42,9 @@ from dualarm.base.cold_start import compile_notice
 from dualarm.control.controllers import controller_record
 from dualarm.control.interface import ControllerData
 from dualarm.model.params import GEOM_D3
-from dualarm.sim.period import SliceRunner, slice_samples
 from dualarm.sim.result import ROW_WIDTH, SimResult, result_from_rows, sample_count
 from dualarm.sim.scenario import Scenario, desired_force_kernel, desired_motion_kernel
+from dualarm.sim.slices import SliceRunner, slice_samples
 
 __all__ = [
     "simulate",
@@ -130,7 +130,7 @@ def initial_plant_state(scenario: Scenario) -> np.ndarray:
 
 def start_run(scenario: Scenario, t_final: float) -> SliceRunner:
     """A run of ``scenario`` to ``t_final``, ready to advance slice by slice (a
-    :class:`dualarm.sim.period.SliceRunner` whose ``out`` holds the rows)."""
+    :class:`dualarm.sim.slices.SliceRunner` whose ``out`` holds the rows)."""
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a dualarm Scenario, got {type(scenario).__name__}")
     Ts = float(scenario.Ts)  # one compiled specialisation, whatever the type Ts was given in
@@ -145,7 +145,7 @@ def start_run(scenario: Scenario, t_final: float) -> SliceRunner:
 
 def run_in_slices(scenario: Scenario, t_final: float):
     """Simulate like :func:`simulate`, yielding the run so far after each slice (about
-    :data:`dualarm.sim.period.SLICE_TIME` of simulated time): a live view draws it as it grows.
+    :data:`dualarm.sim.slices.SLICE_TIME` of simulated time): a live view draws it as it grows.
 
     Yields
     ------
@@ -175,7 +175,7 @@ def _slices(scenario: Scenario, t_final: float):
 def simulate(scenario: Scenario, t_final: float) -> SimResult:
     """Simulate the sampled-data VSC loop of Section IV from t = 0 to ``t_final``.
 
-    The compiled loop runs in slices (:class:`dualarm.sim.period.SliceRunner`) and returns to
+    The compiled loop runs in slices (:class:`dualarm.sim.slices.SliceRunner`) and returns to
     Python between them, so Ctrl-C stops a long run at once with a KeyboardInterrupt; a run cut
     into slices performs exactly the operations of an uncut one.
 

@@ -236,7 +236,7 @@ SEND_INTERVAL = 0.1
 
 #: Simulated time of a streamed run's first slice, s: short, so that the page gets the new run's
 #: first curves a few milliseconds after a release (a few buckets of an 8 s run's 16 ms); the
-#: slices after it are :data:`dualarm.sim.period.SLICE_TIME` long. Where a run is cut into
+#: slices after it are :data:`dualarm.sim.slices.SLICE_TIME` long. Where a run is cut into
 #: slices changes none of its operations, so the run is the same.
 FIRST_SLICE_TIME = 0.05
 
@@ -253,7 +253,7 @@ def _bound(out: ExplorerOutput) -> None:
 
 
 def _slices(scenario, t_final):
-    """The run of ``scenario`` (its :class:`dualarm.sim.period.SliceRunner`) after each slice,
+    """The run of ``scenario`` (its :class:`dualarm.sim.slices.SliceRunner`) after each slice,
     as :func:`dualarm.sim.loop.run_in_slices` runs it, with a first slice of
     :data:`FIRST_SLICE_TIME`."""
     with compile_notice("simulate", "the closed loop of Section IV"):  # its setup compiles too

@@ -8,9 +8,9 @@ import numpy as np
 from dualarm import paper_scenario
 from dualarm.sim import loop
 from dualarm.sim.batch import stack_runs
-from dualarm.sim.period import SliceRunner, slice_samples
 from dualarm.sim.result import ROW_WIDTH, RUNNING
 from dualarm.sim.scenario import desired_force
+from dualarm.sim.slices import SliceRunner, slice_samples
 
 
 def _runner(sc, t_final, per_slice):
