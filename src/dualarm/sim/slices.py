@@ -1,12 +1,12 @@
 """The compiled loop run in slices: one run, or a batch of runs over threads.
 
-:func:`dualarm.sim.period.run_slice` runs the periods k0 .. k1 - 1 of one run and returns;
-:class:`SliceRunner` calls it slice after slice (:data:`SLICE_TIME` of simulated time each, at
-most :data:`SLICE_STEPS` RK4 steps), so that Python can look at its signals (Ctrl-C) between two
-slices and a live view can draw a run as it grows. A batch runs each of its runs through the
-same single-run kernel, on that run's own records, rows and carry, spread over threads
-(:func:`batch_threads`; the kernel releases the GIL), so a batch reproduces the single runs bit
-for bit and compiles nothing of its own.
+The compiled slice ``run_slice`` (:mod:`dualarm.sim.period`) runs the periods k0 .. k1 - 1 of
+one run and returns; :class:`SliceRunner` calls it slice after slice (:data:`SLICE_TIME` of
+simulated time each, at most :data:`SLICE_STEPS` RK4 steps), so that Python can look at its
+signals (Ctrl-C) between two slices and a live view can draw a run as it grows. A batch runs
+each of its runs through the same single-run kernel, on that run's own records, rows and carry,
+spread over threads (``batch_threads``; the kernel releases the GIL), so a batch reproduces the
+single runs bit for bit and compiles nothing of its own.
 """
 
 from __future__ import annotations
