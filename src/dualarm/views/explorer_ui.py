@@ -28,6 +28,7 @@ import ipywidgets as w
 
 from dualarm.base import validate as _validate
 from dualarm.sim.scenario import Scenario
+from dualarm.views.png_dashboards import palette_png
 from dualarm.views.sliders import SliderSpec, slider_mark
 
 __all__ = [
@@ -149,10 +150,11 @@ def image_html(png: bytes, alt: str, max_width: str = "900px") -> str:
 
 def panel(message: str, ok: bool, png: bytes, alt: str, max_width: str = "900px") -> w.VBox:
     """One precomputed panel: the status line above the figure, whose alt text is ``alt``
-    followed by the status line."""
+    followed by the status line. The page stores the figure as
+    :func:`~dualarm.views.png_dashboards.palette_png` makes it."""
     msg = w.HTML(status_html(message, ok))
     img = w.HTML(
-        image_html(png, f"{alt}. {message}", max_width),
+        image_html(palette_png(png), f"{alt}. {message}", max_width),
         layout=full_width(max_width=max_width),
     )
     msg.layout = full_width()

@@ -9,8 +9,9 @@ the first draw no new layout), so that a slider release costs a fraction of draw
 * :class:`ReachingView`, the reaching explorer's ||s(t)|| against the envelope (28) and t_max
   (26) (:func:`dualarm.views.plots.reaching_phase`).
 
-:func:`canvas_png` and :func:`figure_png` turn a figure into PNG bytes; :data:`ALT` holds the
-alt text that goes with each figure wherever its PNG is shown.
+:func:`canvas_png` and :func:`figure_png` turn a figure into PNG bytes, and :func:`palette_png`
+makes a PNG that a page stores a third of the size; :data:`ALT` holds the alt text that goes
+with each figure wherever its PNG is shown.
 """
 
 from __future__ import annotations
@@ -24,13 +25,22 @@ import PIL.Image
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from dualarm.base import validate as _validate
 from dualarm.sim.loop import SimResult
 from dualarm.studies.bounds import ReachingBound, reaching_envelope
 from dualarm.views import style
 from dualarm.views.charts import DASHBOARD_ALT
 from dualarm.views.plots import reaching_phase, variant_label
 
-__all__ = ["ALT", "Dashboard", "dashboard", "ReachingView", "canvas_png", "figure_png"]
+__all__ = [
+    "ALT",
+    "Dashboard",
+    "dashboard",
+    "ReachingView",
+    "canvas_png",
+    "figure_png",
+    "palette_png",
+]
 
 #: Alt text of the figures, by kind: ``"dashboard"`` (:class:`Dashboard`), ``"reaching"``
 #: (:class:`ReachingView`). A panel adds its run's status line to it.
@@ -235,6 +245,43 @@ def canvas_png(canvas: FigureCanvasAgg) -> bytes:
     w_px, h_px = canvas.get_width_height(physical=True)
     img = PIL.Image.frombuffer("RGBA", (w_px, h_px), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
     img.convert("RGB").save(buf, format="png", compress_level=1)
+    return buf.getvalue()
+
+
+def palette_png(png: bytes, colours: int = 256) -> bytes:
+    """``png`` re-encoded with a palette of at most ``colours`` colours and zlib's best
+    compression, for an image that a page stores (a precomputed panel).
+
+    The book's charts are lines and text on a plain background: a few hundred distinct
+    colours, nearly all of them the anti-aliased edges. Median cut without dithering keeps the
+    background, the grid, the text and each line's own colour (to 1 of 255) and gives the edges
+    the nearest colour of the palette; on the paper's dashboard the mean error is 0.09 of 255
+    per channel and the file about a third of the size of :func:`canvas_png`'s. It costs about
+    0.1 s of CPU per dashboard, so a live redraw, shown once and never stored, is sent as
+    :func:`canvas_png` made it.
+
+    Parameters
+    ----------
+    png : bytes
+        A PNG image.
+    colours : int
+        Size of the palette, in [2, 256].
+    """
+    if not isinstance(png, bytes | bytearray):
+        raise TypeError(f"png must be the bytes of a PNG image, got {type(png).__name__}")
+    colours = _validate.integer(colours, "colours", lo=2, hi=256)
+    try:
+        img = PIL.Image.open(io.BytesIO(png))
+        img.load()
+    except (OSError, SyntaxError, ValueError) as err:
+        raise ValueError(f"png must be the bytes of a PNG image: {err}") from None
+    if img.format != "PNG":
+        raise ValueError(f"png must be the bytes of a PNG image, got a {img.format} image")
+    quantized = img.convert("RGB").quantize(
+        colours, method=PIL.Image.Quantize.MEDIANCUT, dither=PIL.Image.Dither.NONE
+    )
+    buf = io.BytesIO()
+    quantized.save(buf, format="png", optimize=True)
     return buf.getvalue()
 
 

@@ -58,7 +58,7 @@ from dualarm.views.explorer_ui import (
     slider_row,
     status_html,
 )
-from dualarm.views.png_dashboards import figure_png
+from dualarm.views.png_dashboards import figure_png, palette_png
 from dualarm.views.sliders import SliderSpec
 from dualarm.views.sliding1d_plots import run_panel
 
@@ -433,7 +433,7 @@ class StaticGrid1D:
             panels.append(
                 f'<div class="dualarm-panel" data-message="{html.escape(out.message)}"'
                 f' data-color="{_color(out.ok)}"{"" if i == flat else " hidden"}>'
-                f"{image_html(out.png, f'{kind}. {out.message}', '640px')}</div>"
+                f"{image_html(palette_png(out.png), f'{kind}. {out.message}', '640px')}</div>"
             )
         first = self.outputs[flat]
         script = (

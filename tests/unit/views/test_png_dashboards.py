@@ -4,15 +4,19 @@
   e_p, its s against s / Delta), its title names the variant, a second run moves the same
   artists of the same figure;
 * the reaching figure: ||s(t)|| is the norm of the run's s, its legend states t_max;
-* both render as PNG.
+* both render as PNG;
+* a stored panel's palette PNG shows the same pixels as the full-colour one, in fewer bytes.
 """
 
 from __future__ import annotations
 
+import io
 import math
+import re
 from dataclasses import replace
 
 import numpy as np
+import PIL.Image
 import pytest
 
 from dualarm import paper_scenario, reaching_time_bound, simulate
@@ -24,6 +28,7 @@ from dualarm.views.png_dashboards import (
     canvas_png,
     dashboard,
     figure_png,
+    palette_png,
 )
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -78,3 +83,46 @@ def test_png_helpers_and_alt_texts(runs):
     assert canvas_png(fig.canvas).startswith(PNG)
     assert set(ALT) == {"dashboard", "reaching"}
     assert "tracking errors" in ALT["dashboard"] and "envelope (28)" in ALT["reaching"]
+
+
+def _pixels(png: bytes) -> np.ndarray:
+    return np.asarray(PIL.Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
+
+
+def test_a_palette_png_shows_the_same_dashboard_in_fewer_bytes(runs):
+    board = Dashboard()
+    board.update(runs[0], 0.2, 0.05, "Gain explorer (the paper's gains)")
+    full = board.png()
+    small = palette_png(full)
+    assert small.startswith(PNG) and len(small) < 0.6 * len(full), (len(small), len(full))
+    a, b = _pixels(full), _pixels(small)
+    assert a.shape == b.shape
+    err = np.abs(a - b)
+    assert err.mean() < 0.5, err.mean()  # of 255, per channel
+    # every colour that covers 100 pixels or more (the background, the grid, each line's
+    # own colour, the text) keeps its shade to 2 of 255
+    flat, shown = a.reshape(-1, 3), b.reshape(-1, 3)
+    colours, which, counts = np.unique(flat, axis=0, return_inverse=True, return_counts=True)
+    which = which.ravel()
+    for k in np.flatnonzero(counts >= 100):
+        off = np.abs(shown[which == k] - colours[k]).max()
+        assert off <= 2, (colours[k], counts[k], off)
+    kept = np.unique(shown, axis=0)
+    assert len(kept) <= 256
+    assert len(np.unique(_pixels(palette_png(full, colours=4)).reshape(-1, 3), axis=0)) <= 4
+
+
+@pytest.mark.parametrize(
+    "args, exc, words",
+    [
+        (("not a png",), TypeError, "png must be the bytes"),
+        ((b"GIF89a not a png",), ValueError, "png must be the bytes"),
+        ((PNG + b"truncated",), ValueError, "png must be the bytes"),
+        ((PNG, 1), ValueError, "colours must be an integer in [2, 256]"),
+        ((PNG, 257), ValueError, "colours must be an integer in [2, 256]"),
+        ((PNG, 16.0), TypeError, "colours must be an integer"),
+    ],
+)
+def test_palette_png_rejects_what_is_not_a_png_or_a_palette_size(args, exc, words):
+    with pytest.raises(exc, match=re.escape(words)):
+        palette_png(*args)
