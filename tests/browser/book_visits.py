@@ -445,7 +445,9 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
     """Open ``url`` in ``tab`` (whose context lists ``outside``), inspect the
     page (and, with ``html``, the book's folder served at ``base_url``, what it loads), run
     axe-core on it, list the alt text of its output images, probe its layout at 400 px, then
-    try each of its enabled controls at 1200 px (see the module docstring for the order)."""
+    try each of its enabled controls at 1200 px (see the module docstring for the order); what
+    it loaded is read last, so that what the page fetches late (MathJax's fonts, the widgets'
+    modules) is counted however slowly the machine runs."""
     result = PageVisit(rel)
     t0 = time.monotonic()
     tab.problems = result.problems
@@ -455,8 +457,6 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
     report = page.evaluate(INSPECT)
     result.problems.extend(report.pop("problems"))
     result.math, result.images, result.widgets = report["math"], report["images"], report["widgets"]
-    if html is not None:
-        result.loads = loaded_files(page.evaluate(LOADED), html, base_url)
     page.add_script_tag(path=str(AXE_JS))
     result.axe = page.evaluate(AXE)
     page.evaluate(EXPLORERS_READY)
@@ -464,6 +464,8 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
     _look_narrow(page, result)
     result.controls = _try_controls(page)
     page.wait_for_timeout(300)  # let late console messages arrive
+    if html is not None:  # at the end: what the page loads late (fonts, modules) is in by now
+        result.loads = loaded_files(page.evaluate(LOADED), html, base_url)
     result.outside = tab.context.outside[start:]
     # Leaving the page aborts what it still loads (the favicon, say): not a problem of the page.
     tab.problems = []

@@ -22,7 +22,7 @@ def test_no_page_transfers_more_than_8_mb(page_visits):
     over = {
         page: {
             "MB": round(w / 1e6, 2),
-            "largest": sorted(page_visits[page].loads.items(), key=lambda kv: -kv[1])[:5],
+            "loads": sorted(page_visits[page].loads.items(), key=lambda kv: -kv[1]),
         }
         for page, w in weights.items()
         if w > MAX_BYTES
