@@ -29,7 +29,8 @@ resize; so the probe at 400 px finds what a fresh load at 400 px would (for the 
 tables, tests/browser/test_narrow.py checks both ways).
 
 The pages are shared out over two threads, each with a browser of its own (playwright's sync
-API is per thread), as this machine has two cores.
+API is per thread), as this machine has two cores. These browsers draw on the CPU
+(:data:`VISIT_ARGS`).
 """
 
 from __future__ import annotations
@@ -44,6 +45,13 @@ from urllib.parse import unquote, urlparse
 
 from tests import ROOT
 from tests.chromium import CHROMIUM, CHROMIUM_ARGS, record_outside
+
+#: The visits' Chromium draws its 2D canvases and composites its pages on the CPU. This machine
+#: has no GPU, and its emulation in software (SwiftShader GL, which the suite's other browsers
+#: keep for viser's WebGL) costs more CPU than the CPU rasteriser: on the four pages with charts
+#: a visit took 54 CPU-s instead of 83. No visit runs WebGL: the 3D replay starts only when the
+#: reader opens it, and no visit opens it.
+VISIT_ARGS = [*CHROMIUM_ARGS, "--disable-accelerated-2d-canvas", "--disable-gpu-compositing"]
 
 #: axe-core, vendored by tools/vendor_assets.py (kept out of the built book's static files).
 AXE_JS = ROOT / "_vendor" / "axe-core" / "axe.min.js"
@@ -495,7 +503,7 @@ def visit_every_page(html: Path, base_url: str, workers: int = WORKERS) -> dict[
     def work() -> None:
         try:
             with sync_playwright() as p:
-                browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+                browser = p.chromium.launch(executable_path=CHROMIUM, args=VISIT_ARGS)
                 try:
                     tab = _Tab(guarded_context(browser))
                     while True:
