@@ -17,8 +17,10 @@
   // ------------------------------------------------------------------ wide tables on phones
   function stackWideTables() {
     const tables = document.querySelectorAll("article.bd-article table");
+    // all unstacked first, then each measured: a resize then finds what a fresh load finds,
+    // whatever the tables measured before it had become
+    for (const table of tables) table.classList.remove("dualarm-stacked");
     for (const table of tables) {
-      table.classList.remove("dualarm-stacked");
       const box = table.parentElement;
       const room = (box && box.clientWidth) || table.getBoundingClientRect().width;
       if (table.scrollWidth <= room + 1 && (!box || box.scrollWidth <= box.clientWidth + 1)) {
