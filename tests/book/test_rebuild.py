@@ -2,11 +2,12 @@
 
 A copy of the book with three of its chapters (the one-degree-of-freedom warm-up, the equation
 map, and the further reading, which has no code) starts from the jupyter-cache of the session's
-book build, as a clone would start from a colleague's cache. It is built, then edited and rebuilt
-three times: a prose line of the equation map, its code cell, and a library function that the
-warm-up's figures use (and the equation map does not import). What each build executed is read
-from the build's own records: the entries jupyter-cache added (one per executed chapter) and the
-build log's "Executed notebook" lines, which must agree.
+book build, as a clone would start from a colleague's cache. It is edited and built three times:
+a prose line of the equation map, then its code cell, then a library function that the
+warm-up's figures use (and the equation map does not import). The first build also shows that
+the session's cache serves the copy: the warm-up, unchanged, is not executed either. What each
+build executed is read from the build's own records: the entries jupyter-cache added (one per
+executed chapter) and the build log's "Executed notebook" lines, which must agree.
 """
 
 from __future__ import annotations
@@ -114,9 +115,9 @@ def _edit(path: Path, old: str, new: str) -> None:
 
 @pytest.fixture(scope="module")
 def builds(built_html, tmp_path_factory):
-    """The first build of the copy, then one build after each edit (see the module docstring)."""
+    """One build of the copy after each edit (see the module docstring)."""
     book = _copy_book(tmp_path_factory.mktemp("rebuild"), built_html.parent / ".jupyter_cache")
-    out = {"first": Build(book)}
+    out = {}
     eqmap = book / "book" / f"{EQMAP}.md"
     _edit(
         eqmap,
@@ -137,10 +138,11 @@ def builds(built_html, tmp_path_factory):
     return out
 
 
-def test_the_session_builds_cache_serves_an_unchanged_copy(builds):
-    """The chapters' code and inputs are those the session's build executed: nothing runs."""
-    assert builds["first"].executed == set()
-    assert re.search(rf"/book/{EQMAP}\.md: Using cached notebook", builds["first"].log)
+def test_the_session_builds_cache_serves_the_copy(builds):
+    """The copy's code and inputs are those the session's build executed: in the first build
+    of the copy, the unchanged warm-up and the equation map (its prose edited) come from it."""
+    for chapter in (WARMUP, EQMAP):
+        assert re.search(rf"/book/{chapter}\.md: Using cached notebook", builds["prose"].log)
 
 
 def test_a_prose_edit_executes_nothing(builds):
@@ -157,7 +159,7 @@ def test_a_code_cell_edit_executes_its_chapter_only(builds):
 def test_a_library_edit_executes_the_chapters_that_import_it_with_new_output(builds):
     assert builds["library"].executed == {WARMUP}
     # the phase-plane figure has the new label; a printed result of the chapter is the same
-    before, after = builds["first"].outputs[WARMUP], builds["library"].outputs[WARMUP]
+    before, after = builds["prose"].outputs[WARMUP], builds["library"].outputs[WARMUP]
     assert before.keys() == after.keys()
     figure = next(src for src in before if "fig = phase_plane(runs)" in src)
     printed = next(src for src in before if "print(case.plant" in src)
