@@ -36,6 +36,7 @@ is, without a kernel); the cache records when each was executed.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import re
@@ -106,18 +107,27 @@ def chapter_modules(text: str) -> set[str]:
     return names
 
 
-def environment_digest(root: Path) -> str:
-    """The Python version, the installed version of every package pinned in the lock, the
-    ``DUALARM_*`` switches of the environment and the vendored assets' pins."""
-    h = hashlib.sha256(sys.version.encode())
-    lock = root / "requirements.lock"
-    names = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==", lock.read_text(), re.M)
+@functools.lru_cache(maxsize=8)
+def installed_versions(lock: str) -> str:
+    """``name=version`` of every package pinned in the lock's text ``lock``, as installed
+    ("-" when it is not), one per line. Once per process and lock: it reads some two hundred
+    packages' metadata, and a build asks for every chapter twice."""
+    names = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==", lock, re.M)
+    lines = []
     for name in sorted(set(names)):
         try:
             version = metadata.version(name)
         except metadata.PackageNotFoundError:
             version = "-"
-        h.update(f"{name}={version}\n".encode())
+        lines.append(f"{name}={version}\n")
+    return "".join(lines)
+
+
+def environment_digest(root: Path) -> str:
+    """The Python version, the installed version of every package pinned in the lock, the
+    ``DUALARM_*`` switches of the environment and the vendored assets' pins."""
+    h = hashlib.sha256(sys.version.encode())
+    h.update(installed_versions((root / "requirements.lock").read_text()).encode())
     for key in sorted(os.environ):
         if key.startswith("DUALARM_") and key not in NOT_INPUTS:
             h.update(f"{key}={os.environ[key]}\n".encode())
