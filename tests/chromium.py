@@ -31,6 +31,11 @@ CHROMIUM_ARGS = [
     # compiled the same scripts, MathJax and the widget manager, again.)
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
+#: With these, Chromium draws its 2D canvases and composites its pages on the CPU. This machine
+#: has no GPU, and SwiftShader GL, its emulation in software, costs more CPU than the CPU
+#: rasteriser: visits of the four pages with charts took 54 CPU-s instead of 83. WebGL
+#: (viser's 3D viewer) needs SwiftShader, so only the browsers of pages without WebGL use them.
+CPU_DRAWING = ("--disable-accelerated-2d-canvas", "--disable-gpu-compositing")
 
 
 def record_outside(context) -> list[str]:
@@ -67,8 +72,8 @@ def serve(directory: Path):
 
 
 @pytest.fixture(scope="session")
-def browser():
-    """Headless Debian Chromium through playwright."""
+def gl_browser():
+    """Headless Debian Chromium through playwright, with WebGL (on SwiftShader GL)."""
     if not Path(CHROMIUM).exists():
         pytest.fail(
             f"{CHROMIUM} not found: install Debian's chromium (apt-get install -y chromium) "
@@ -82,6 +87,13 @@ def browser():
             yield b
         finally:
             b.close()
+
+
+@pytest.fixture(scope="session")
+def browser(gl_browser):
+    """The session's Chromium (:func:`gl_browser`); tests/browser/ draws on the CPU instead
+    (:data:`CPU_DRAWING`), but where a page needs WebGL."""
+    return gl_browser
 
 
 @contextlib.contextmanager

@@ -44,14 +44,11 @@ from pathlib import Path
 from urllib.parse import unquote, urlparse
 
 from tests import ROOT
-from tests.chromium import CHROMIUM, CHROMIUM_ARGS, record_outside
+from tests.chromium import CHROMIUM, CHROMIUM_ARGS, CPU_DRAWING, record_outside
 
-#: The visits' Chromium draws its 2D canvases and composites its pages on the CPU. This machine
-#: has no GPU, and its emulation in software (SwiftShader GL, which the suite's other browsers
-#: keep for viser's WebGL) costs more CPU than the CPU rasteriser: on the four pages with charts
-#: a visit took 54 CPU-s instead of 83. No visit runs WebGL: the 3D replay starts only when the
-#: reader opens it, and no visit opens it.
-VISIT_ARGS = [*CHROMIUM_ARGS, "--disable-accelerated-2d-canvas", "--disable-gpu-compositing"]
+#: The visits' Chromium draws on the CPU (:data:`tests.chromium.CPU_DRAWING`): no visit runs
+#: WebGL, since the 3D replay starts only when the reader opens it, and no visit opens it.
+VISIT_ARGS = [*CHROMIUM_ARGS, *CPU_DRAWING]
 
 #: axe-core, vendored by tools/vendor_assets.py (kept out of the built book's static files).
 AXE_JS = ROOT / "_vendor" / "axe-core" / "axe.min.js"

@@ -8,8 +8,22 @@ from pathlib import Path
 
 import pytest
 
-from tests.chromium import open_offline_page, serve
+from tests.chromium import CHROMIUM, CHROMIUM_ARGS, CPU_DRAWING, open_offline_page, serve
 from tests.schedule import background
+
+
+@pytest.fixture(scope="session")
+def browser(gl_browser):
+    """The browser tests' Chromium: it draws on the CPU (:data:`tests.chromium.CPU_DRAWING`),
+    as none of their pages runs WebGL but the 3D replay (tests/browser/test_simulation.py,
+    which asks for ``gl_browser``)."""
+    b = gl_browser.browser_type.launch(
+        executable_path=CHROMIUM, args=[*CHROMIUM_ARGS, *CPU_DRAWING]
+    )
+    try:
+        yield b
+    finally:
+        b.close()
 
 
 @background()

@@ -170,27 +170,21 @@ def _latency(page) -> dict:
     return out
 
 
-def test_release_to_redraw_of_the_8_s_run(browser, offline_page, pages):
+def test_release_to_redraw_of_the_8_s_run(gl_browser, offline_page, pages):
     """Chapter 09's explorer at the paper's 8 s run: the median time from a slider's release to
     the frame after the redrawn dashboard, printed with its parts (the worker's run, the answer,
     the curves, the panels' data set, their canvases drawn) and the machine's load, and held
-    under LATENCY_CEILING_MS (BUSY_CEILING_MS above CI_LOAD) in a Chromium that draws its
-    canvases on the CPU, as a reader's browser draws them on its GPU; the figure with the
-    suite's SwiftShader GL (a GPU emulated in software: slower than the CPU rasteriser) is
-    printed beside it."""
-    from tests.chromium import CHROMIUM, CHROMIUM_ARGS, open_offline_page
+    under LATENCY_CEILING_MS (BUSY_CEILING_MS above CI_LOAD) in the browser tests' Chromium,
+    which draws its canvases on the CPU (``CPU_DRAWING``), as a reader's browser draws them on
+    its GPU; the figure with the canvases on SwiftShader GL (a GPU emulated in software: slower
+    than the CPU rasteriser) is printed beside it."""
+    from tests.chromium import open_offline_page
 
     with offline_page(pages["gain"]) as page:
+        direct = _latency(page)
+    with open_offline_page(gl_browser, pages["gain"]) as page:
         emulated = _latency(page)
-    cpu = browser.browser_type.launch(
-        executable_path=CHROMIUM, args=[*CHROMIUM_ARGS, "--disable-accelerated-2d-canvas"]
-    )
-    try:
-        with open_offline_page(cpu, pages["gain"]) as page:
-            direct = _latency(page)
-            assert page.outside == []
-    finally:
-        cpu.close()
+        assert page.outside == []
     for name, m in (("canvas on the CPU", direct), ("canvas on SwiftShader GL", emulated)):
         print(f"\nrelease to redrawn dashboard, 8 s run, {name}: median {m['ms']:.0f} ms (min "
               f"{m['min']:.0f}, max {m['max']:.0f}; load {m['load']:.1f}); worker's run "

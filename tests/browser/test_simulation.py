@@ -24,6 +24,12 @@ PAGE = "book/09_simulation.html"
 
 
 @pytest.fixture(scope="module")
+def browser(gl_browser):
+    """The replay draws with WebGL: this module's pages open in the browser with SwiftShader."""
+    return gl_browser
+
+
+@pytest.fixture(scope="module")
 def base_url(built_html, book_url) -> str:
     """The session's book build (tests/schedule.py), served on 127.0.0.1."""
     assert (built_html / PAGE).exists(), f"the book build has no {PAGE}"
