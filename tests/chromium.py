@@ -36,6 +36,8 @@ CHROMIUM_ARGS = [
 #: rasteriser: visits of the four pages with charts took 54 CPU-s instead of 83. WebGL
 #: (viser's 3D viewer) needs SwiftShader, so only the browsers of pages without WebGL use them.
 CPU_DRAWING = ("--disable-accelerated-2d-canvas", "--disable-gpu-compositing")
+#: The suite's arguments with :data:`CPU_DRAWING`: the browsers of pages without WebGL.
+CPU_DRAWING_ARGS = [*CHROMIUM_ARGS, *CPU_DRAWING]
 
 
 def record_outside(context) -> list[str]:

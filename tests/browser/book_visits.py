@@ -30,7 +30,8 @@ tables, tests/browser/test_narrow.py checks both ways).
 
 The pages are shared out over two threads, each with a browser of its own (playwright's sync
 API is per thread), as this machine has two cores. These browsers draw on the CPU
-(:data:`VISIT_ARGS`).
+(:data:`tests.chromium.CPU_DRAWING`): no visit runs WebGL, since the 3D replay starts only when
+the reader opens it, and no visit opens it.
 """
 
 from __future__ import annotations
@@ -44,11 +45,7 @@ from pathlib import Path
 from urllib.parse import unquote, urlparse
 
 from tests import ROOT
-from tests.chromium import CHROMIUM, CHROMIUM_ARGS, CPU_DRAWING, record_outside
-
-#: The visits' Chromium draws on the CPU (:data:`tests.chromium.CPU_DRAWING`): no visit runs
-#: WebGL, since the 3D replay starts only when the reader opens it, and no visit opens it.
-VISIT_ARGS = [*CHROMIUM_ARGS, *CPU_DRAWING]
+from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS, record_outside
 
 #: axe-core, vendored by tools/vendor_assets.py (kept out of the built book's static files).
 AXE_JS = ROOT / "_vendor" / "axe-core" / "axe.min.js"
@@ -500,7 +497,7 @@ def visit_every_page(html: Path, base_url: str, workers: int = WORKERS) -> dict[
     def work() -> None:
         try:
             with sync_playwright() as p:
-                browser = p.chromium.launch(executable_path=CHROMIUM, args=VISIT_ARGS)
+                browser = p.chromium.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
                 try:
                     tab = _Tab(guarded_context(browser))
                     while True:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.chromium import CHROMIUM, CHROMIUM_ARGS, CPU_DRAWING, open_offline_page, serve
+from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS, open_offline_page, serve
 from tests.schedule import background
 
 
@@ -17,9 +17,7 @@ def browser(gl_browser):
     """The browser tests' Chromium: it draws on the CPU (:data:`tests.chromium.CPU_DRAWING`),
     as none of their pages runs WebGL but the 3D replay (tests/browser/test_simulation.py,
     which asks for ``gl_browser``)."""
-    b = gl_browser.browser_type.launch(
-        executable_path=CHROMIUM, args=[*CHROMIUM_ARGS, *CPU_DRAWING]
-    )
+    b = gl_browser.browser_type.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
     try:
         yield b
     finally:
