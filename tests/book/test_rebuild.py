@@ -3,11 +3,17 @@
 A copy of the book with three of its chapters (the one-degree-of-freedom warm-up, the equation
 map, and the further reading, which has no code) starts from the jupyter-cache of the session's
 book build, as a clone would start from a colleague's cache. It is edited and built three times:
-a prose line of the equation map, then its code cell, then a library function that the
-warm-up's figures use (and the equation map does not import). The first build also shows that
-the session's cache serves the copy: the warm-up, unchanged, is not executed either. What each
-build executed is read from the build's own records: the entries jupyter-cache added (one per
-executed chapter) and the build log's "Executed notebook" lines, which must agree.
+a prose line of the equation map, then its code cell, then the library function that writes the
+equation map's table (``dualarm.teaching.eqmap.as_markdown``, which the warm-up does not
+import, directly or through the modules it imports). The first build also shows that the
+session's cache serves the copy: the warm-up, unchanged, is not executed either. What each build
+executed is read from the build's own records: the entries jupyter-cache added (one per executed
+chapter) and the build log's "Executed notebook" lines, which must agree.
+
+The library edit is the equation map's, not one of the warm-up's figures: the equation map
+executes in about 2 s, the warm-up in about 25 s, and what the test shows (the chapter that
+imports the edited module is executed, with the new output, and the chapter that does not is
+not) is the same.
 """
 
 from __future__ import annotations
@@ -30,8 +36,9 @@ pytestmark = [pytest.mark.book, pytest.mark.timeout(2400)]
 WARMUP, EQMAP, READING = "02_sliding_mode_1d", "17_equation_map", "16_further_reading"
 #: The first line of the hidden cell that carries a chapter's inputs' digest.
 INPUTS_MARK = load_tool("chapter_cache").MARK
-#: The library edit: a label of the warm-up's phase-plane figure (views.sliding1d_plots).
-LIBRARY_FILE = "src/dualarm/views/sliding1d_plots.py"
+#: The library edit: a column heading of the equation map's table (teaching.eqmap).
+LIBRARY_FILE = "src/dualarm/teaching/eqmap.py"
+LIBRARY_EDIT = ('"  - Implemented by",', '"  - Implemented by the functions",')
 
 
 def _tracked_files() -> list[str]:
@@ -131,7 +138,7 @@ def builds(built_html, tmp_path_factory):
         "# edited\nfrom IPython.display import Markdown",
     )
     out["code cell"] = Build(book)
-    _edit(book / LIBRARY_FILE, "[mm]", "[millimetres]")
+    _edit(book / LIBRARY_FILE, *LIBRARY_EDIT)
     out["library"] = Build(book)
     for name, build in out.items():
         print(f"{name}: executed {sorted(build.executed)} in a {build.seconds:.0f} s build")
@@ -157,11 +164,11 @@ def test_a_code_cell_edit_executes_its_chapter_only(builds):
 
 
 def test_a_library_edit_executes_the_chapters_that_import_it_with_new_output(builds):
-    assert builds["library"].executed == {WARMUP}
-    # the phase-plane figure has the new label; a printed result of the chapter is the same
-    before, after = builds["prose"].outputs[WARMUP], builds["library"].outputs[WARMUP]
+    assert builds["library"].executed == {EQMAP}
+    # the table has the new heading; the warm-up's outputs are the cached ones
+    before, after = builds["code cell"].outputs[EQMAP], builds["library"].outputs[EQMAP]
     assert before.keys() == after.keys()
-    figure = next(src for src in before if "fig = phase_plane(runs)" in src)
-    printed = next(src for src in before if "print(case.plant" in src)
-    assert after[figure] != before[figure]
-    assert after[printed] == before[printed] and "image/png" not in before[printed]
+    table = next(src for src in before if "as_markdown()" in src)
+    heading = LIBRARY_EDIT[1].strip('",').strip(" -")
+    assert heading not in before[table] and heading in after[table]
+    assert builds["library"].outputs[WARMUP] == builds["prose"].outputs[WARMUP]
