@@ -25,6 +25,7 @@ last ones read the built book.
 
 from __future__ import annotations
 
+import functools
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -153,10 +154,11 @@ def _pages(html: Path) -> list[Path]:
     return sorted(p for p in html.rglob("*.html") if not skip & set(p.relative_to(html).parts))
 
 
-def figures_of(html: Path) -> list[dict]:
+@functools.cache
+def figures_of(html: Path) -> tuple[dict, ...]:
     """One entry per image of a figure (see the module docstring) in the built book ``html``:
     its page and source, and the id, number and caption of the <figure> around it (empty when
-    there is none)."""
+    there is none). Read once per book: parsing every page takes seconds, and two tests ask."""
     out = []
     for page in _pages(html):
         parser = _Images()
@@ -175,7 +177,7 @@ def figures_of(html: Path) -> list[dict]:
                     "caption": " ".join(info.get("caption", "").split()),
                 }
             )
-    return out
+    return tuple(out)
 
 
 def numref_targets(html: Path) -> set[str]:
