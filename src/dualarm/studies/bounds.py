@@ -187,6 +187,12 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
     gains, while an explorer asks for t_max (26) on every change of a gain: the last
     ``INERTIA_CACHE_SIZE`` results are kept, keyed by the bytes of those inputs, and a kept
     one is returned as a copy.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a scenario that is not a Scenario, or a configuration of ``qs`` at which the
+        closed chain is singular (J_q of Property 7 loses rank, and H of (19) is not defined).
     """
     _validate.instance(scenario, "scenario", Scenario)
     if qs is None:
@@ -200,7 +206,13 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
     if key not in INERTIA_CACHE:
         if len(INERTIA_CACHE) >= INERTIA_CACHE_SIZE:
             INERTIA_CACHE.pop(next(iter(INERTIA_CACHE)))  # the oldest
-        INERTIA_CACHE[key] = _inertia_bounds(system, qs)
+        try:
+            INERTIA_CACHE[key] = _inertia_bounds(system, qs)
+        except (np.linalg.LinAlgError, ZeroDivisionError) as exc:
+            raise ValueError(
+                f"qs: a configuration is singular ({exc}); allowed: configurations of the "
+                "closed chain away from singularities (default: the desired path)"
+            ) from None
     b = INERTIA_CACHE[key]
     return replace(b, k_arm_lo=b.k_arm_lo.copy(), k_arm_hi=b.k_arm_hi.copy())
 
@@ -211,7 +223,7 @@ def _inertia_bounds(system, qs: np.ndarray) -> InertiaBounds:
     z = np.zeros(6)
     arm_lo, arm_hi = np.full(2, np.inf), np.zeros(2)
     kq_lo, kq_hi, c1, c2, kh_lo, kh_hi = np.inf, 0.0, 0.0, np.inf, np.inf, 0.0
-    for q in qs:
+    for k, q in enumerate(qs):
         for i in range(2):
             Mi = arm_dynamics(
                 q[3 * i : 3 * i + 3], z[:3], beta[2 + 6 * i : 8 + 6 * i], lengths[i], geom[GEOM_G]
@@ -221,6 +233,12 @@ def _inertia_bounds(system, qs: np.ndarray) -> InertiaBounds:
         lam = np.linalg.eigvalsh(chain_dynamics(q, z, beta, lengths, geom)[0])
         kq_lo, kq_hi = min(kq_lo, lam[0]), max(kq_hi, lam[-1])
         sv = np.linalg.svd(transformation_jacobian(q, lengths, geom), compute_uv=False)
+        if not sv[-1] > 0.0:
+            raise ValueError(
+                f"qs: J_q is singular at configuration {k} (its smallest singular value is "
+                f"{sv[-1]:.3g}), so Property 7 bounds nothing there; allowed: configurations of "
+                "the closed chain away from singularities (default: the desired path)"
+            )
         c1, c2 = max(c1, sv[0]), min(c2, sv[-1])
         lam = np.linalg.eigvalsh(reduced_dynamics(q, z, beta, lengths, geom)[0])
         kh_lo, kh_hi = min(kh_lo, lam[0]), max(kh_hi, lam[-1])

@@ -1,6 +1,7 @@
 """Properties 4 and 7 and the reaching-time bound (26)-(28) against simulation and theory."""
 
 import math
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -232,3 +233,17 @@ def test_reaching_time_bound_at_any_configuration(q):
     out = check_call(reaching_time_bound, scenario=(PAPER, False), qs=(q, False))
     if out is not None:
         assert math.isfinite(out.t_max) and out.t_max >= 0.0
+
+
+def test_a_singular_configuration_is_refused_by_name():
+    """At q = 0 (each arm stretched along the x axis) the closed chain is singular: J_q loses
+    rank and H of (19) is not defined. Both functions say so, naming qs, without a numpy
+    warning or a ZeroDivisionError."""
+    qs = np.zeros((1, 6))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="^qs: .*singular"):
+            inertia_bounds(PAPER, qs)
+        for method in ("path", "property7", "paper"):
+            with pytest.raises(ValueError, match="^qs: .*singular"):
+                reaching_time_bound(PAPER, method, qs)
