@@ -19,11 +19,14 @@ chapter whose inputs changed since its last reading. So a prose edit re-reads on
 executes nothing, an edit of a chapter's code executes that chapter, and an edit of a library
 module executes the chapters that import it.
 
-Before Sphinx reads the pages, the chapters that miss the cache are executed in
+When Sphinx starts reading the pages, the chapters that miss the cache start executing in
 :data:`WORKERS` threads (each chapter in a kernel of its own, in its own folder), longest first
 by the cache's record of their last execution (or, for a chapter never executed, by
-:func:`expected_cost`), and their executed notebooks are put in the cache;
-myst-nb then finds them there. When two or more chapters are to be executed, the compiled
+:func:`expected_cost`). Sphinx reads the other pages meanwhile (the API reference's autodoc, the
+pages without code), on the core the kernels leave, and the chapters last, in the order they
+were started: as myst-nb comes to a chapter, it waits for its execution, whose executed
+notebook is then put in the cache, where myst-nb finds it. When two or more chapters are to be
+executed, the compiled
 kernels they need that the compile cache lacks are compiled first, once, over the cores
 (:func:`precompile`): two chapter kernels starting cold would each compile the same entry
 points side by side. A chapter whose execution fails is left out of the cache, and
@@ -42,8 +45,9 @@ import os
 import re
 import subprocess
 import sys
+import threading
 import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import ThreadPoolExecutor
 from importlib import metadata
 from pathlib import Path
 
@@ -294,14 +298,31 @@ def _on_env_before_read_docs(app, env, docnames: list[str]) -> None:
         f"[chapter_cache] executing {len(jobs)} chapters, {WORKERS} at a time: "
         + ", ".join(d for d, _, _ in jobs)
     )
-    if len(jobs) >= WORKERS:
-        precompile()
-    cfg = env.mystnb_config
+    # Sphinx reads the other pages while the chapters execute, and the chapters last, in the
+    # order they were started (about the order they finish in)
+    executing = {d for d, _, _ in jobs}
+    docnames[:] = [d for d in docnames if d not in executing] + [d for d, _, _ in jobs]
+    _execute_in_background(jobs, env.mystnb_config, cache, compile_first=len(jobs) >= WORKERS)
+
+
+def _execute_in_background(jobs, cfg, cache, compile_first: bool) -> None:
+    """Start executing ``jobs`` (docname, path, notebook), :data:`WORKERS` at a time, once
+    :func:`precompile` is done (with ``compile_first``), in threads of their own; each is
+    waited for when myst-nb reads its chapter (:func:`_collect`)."""
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    compiled = threading.Event()
+
+    def compile_then_start():
+        try:
+            if compile_first:
+                precompile()
+        finally:
+            compiled.set()
 
     def run(job):
-        from jupyter_cache.executors.utils import single_nb_execution
-
         docname, path, nb = job
+        compiled.wait()
         t0 = time.monotonic()
         result = single_nb_execution(
             nb,
@@ -310,24 +331,48 @@ def _on_env_before_read_docs(app, env, docnames: list[str]) -> None:
             allow_errors=cfg.execution_allow_errors,
             meta_override=True,
         )
-        return job, result, time.monotonic() - t0
+        return result, time.monotonic() - t0
 
-    with ThreadPoolExecutor(WORKERS, thread_name_prefix="chapter") as pool:
-        for future in as_completed([pool.submit(run, job) for job in jobs]):
-            (docname, path, nb), result, seconds = future.result()
-            if result.err is not None:
-                # not cached; when Sphinx reads the page, myst-nb reports it (_FailedClient)
-                _FAILED[str(path)] = (nb, result)
-                logger.info(f"[chapter_cache] {docname} failed after {seconds:.1f} s")
-                continue
-            cache.cache_notebook_bundle(
-                CacheBundleIn(nb, str(path), data={"execution_seconds": result.time}),
-                check_validity=False,
-                overwrite=True,
-            )
-            logger.info(f"Executed notebook in {result.time:.2f} seconds", location=docname)
+    threading.Thread(target=compile_then_start, name="chapter-precompile", daemon=True).start()
+    pool = ThreadPoolExecutor(WORKERS, thread_name_prefix="chapter")
+    for job in jobs:
+        _PENDING[str(job[1])] = (job, cache, pool.submit(run, job))
+    pool.shutdown(wait=False)
 
 
+def _collect(source: str) -> None:
+    """Wait for the execution of the chapter at ``source``, if one was started, and put its
+    executed notebook in the cache (or, when it failed, in :data:`_FAILED`), in the thread that
+    reads the pages: the chapter's page is read right after."""
+    from jupyter_cache.base import CacheBundleIn
+
+    pending = _PENDING.pop(source, None)
+    if pending is None:
+        return
+    (docname, path, nb), cache, future = pending
+    result, seconds = future.result()
+    if result.err is not None:
+        # not cached; myst-nb reports it as it reads the page (_FailedClient)
+        _FAILED[str(path)] = (nb, result)
+        logger.info(f"[chapter_cache] {docname} failed after {seconds:.1f} s")
+        return
+    cache.cache_notebook_bundle(
+        CacheBundleIn(nb, str(path), data={"execution_seconds": result.time}),
+        check_validity=False,
+        overwrite=True,
+    )
+    logger.info(f"Executed notebook in {result.time:.2f} seconds", location=docname)
+
+
+def _on_build_finished(app, exception) -> None:
+    """Drop the executions that no page read waited for (a build that stopped early)."""
+    for _job, _cache, future in _PENDING.values():
+        future.cancel()
+    _PENDING.clear()
+
+
+#: The chapters being executed, by path: (job, cache, future of (result, seconds)).
+_PENDING: dict = {}
 #: The chapters whose execution failed in this build: {path: (notebook, execution result)}.
 _FAILED: dict = {}
 
@@ -365,6 +410,7 @@ def _report_failures_through_myst_nb() -> None:
     failed_client = _failed_client_factory()
 
     def create_client(notebook, source, nb_config, logger, read_fmt=None):
+        _collect(str(source))
         failed = _FAILED.pop(str(source), None)
         if failed is not None:
             return failed_client(notebook, Path(source), nb_config, logger, failed=failed)
@@ -381,4 +427,5 @@ def setup(app):
     app.connect("env-get-outdated", _on_env_get_outdated)
     app.connect("env-purge-doc", _on_env_purge_doc)
     app.connect("env-before-read-docs", _on_env_before_read_docs)
+    app.connect("build-finished", _on_build_finished)
     return {"parallel_read_safe": False, "parallel_write_safe": True, "env_version": 1}
