@@ -2,11 +2,12 @@
 explorer's slider done in the background after the book build (tests/schedule.py).
 
 The releases are timed on a machine that no other test is using, as a reader's would be: the
-background job starts the JupyterLab server while the other tests go on, then waits for
-:data:`QUIET`, which the JupyterLab test sets when it runs, before it opens the page (an open
-JupyterLab page keeps a core busy even while it waits), opens the chapter and runs it down to
-the explorer. That test is among the last (it waits for a background job, and the lab job is
-the last of them), so the book build, the other jobs and every test before it are done by then.
+background job starts the JupyterLab server, opens the page, opens the chapter and runs it down
+to the explorer while the other tests go on, then waits for :data:`QUIET`, which the
+JupyterLab test sets when it runs, before it releases the slider (the page, drawn on the CPU,
+is idle while it waits). That test is among the last (it waits for a background job, and the
+lab job is the last of them), so the book build, the other jobs and every test before it are
+done by then.
 """
 
 from __future__ import annotations

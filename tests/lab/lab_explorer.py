@@ -22,7 +22,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tests import ROOT
-from tests.chromium import CHROMIUM, CHROMIUM_ARGS, open_offline_page
+from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS, open_offline_page
 from tests.lab.server import run_jupyterlab
 
 CHAPTER = "09_simulation.md"
@@ -97,19 +97,19 @@ class Release:
 def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     """Start JupyterLab, open the chapter, release the K_p slider seven times; the measurements.
 
-    With ``quiet``, the browser is started only once it is set (at most :data:`QUIET_WAIT` s):
-    an open JupyterLab page keeps a core busy even while it waits, so nothing but the server
-    (idle) runs before.
+    With ``quiet``, the releases wait until it is set (at most :data:`QUIET_WAIT` s): the
+    chapter is opened and run down to the explorer before, while the other tests go on, and
+    only the releases are timed on the quiet machine. The page draws on the CPU
+    (:data:`tests.chromium.CPU_DRAWING`): so drawn, the open JupyterLab page is idle while it
+    waits.
     """
     from playwright.sync_api import sync_playwright
 
     chapter = ROOT / "book" / CHAPTER
     text = chapter.read_bytes()
     with run_jupyterlab(tmp) as lab, sync_playwright() as p:
-        if quiet is not None:
-            quiet.wait(QUIET_WAIT)
         t_start = time.monotonic()
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
         try:
             with open_offline_page(
                 browser,
@@ -119,7 +119,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
                 timeout=120_000,
                 local_websockets=True,
             ) as page:
-                release = _release(page, t_start)
+                release = _release(page, t_start, quiet)
         finally:
             browser.close()
             with contextlib.suppress(OSError):
@@ -127,7 +127,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
     return replace(release, chapter_unchanged=chapter.read_bytes() == text)
 
 
-def _release(page, t_start: float) -> Release:
+def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
     listing = page.locator(".jp-DirListing-content")
     listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
     listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
@@ -166,6 +166,8 @@ def _release(page, t_start: float) -> Release:
     handle = slider.first.locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
     handle.focus()
+    if quiet is not None:
+        quiet.wait(QUIET_WAIT)
     first, latency, page_first, page_frame, page_complete = [], [], [], [], []
     load = os.getloadavg()[0]
     state = before

@@ -11,10 +11,10 @@ The times from the key press to the new run's first curves on the page (it strea
 slice) and to the run complete, and the kernel's own share (the status line's seconds:
 simulation and sending the curves), are printed (``-s`` shows them); the median time to the
 first curves painted, on the page's clock, is asserted. The time to the frame that shows them
-is printed beside it: headless Chromium composites in software (SwiftShader), and on a busy
-machine its frames come long after the canvases are painted. No request and no websocket leaves
-127.0.0.1; the kernels are shut down afterwards; the chapter's file is not written (autosave is
-off in the test's settings).
+is printed beside it: headless Chromium composites on the CPU (tests.chromium.CPU_DRAWING),
+and on a busy machine its frames come long after the canvases are painted. No request and no
+websocket leaves 127.0.0.1; the kernels are shut down afterwards; the chapter's file is not
+written (autosave is off in the test's settings).
 """
 
 from __future__ import annotations
