@@ -38,7 +38,8 @@ WARMUP, EQMAP, READING = "02_sliding_mode_1d", "17_equation_map", "16_further_re
 INPUTS_MARK = load_tool("chapter_cache").MARK
 #: The library edit: a column heading of the equation map's table (teaching.eqmap).
 LIBRARY_FILE = "src/dualarm/teaching/eqmap.py"
-LIBRARY_EDIT = ('"  - Implemented by",', '"  - Implemented by the functions",')
+HEADING = "Implemented by the functions"
+LIBRARY_EDIT = ('"  - Implemented by",', f'"  - {HEADING}",')
 
 
 def _tracked_files() -> list[str]:
@@ -169,6 +170,5 @@ def test_a_library_edit_executes_the_chapters_that_import_it_with_new_output(bui
     before, after = builds["code cell"].outputs[EQMAP], builds["library"].outputs[EQMAP]
     assert before.keys() == after.keys()
     table = next(src for src in before if "as_markdown()" in src)
-    heading = LIBRARY_EDIT[1].strip('",').strip(" -")
-    assert heading not in before[table] and heading in after[table]
+    assert HEADING not in before[table] and HEADING in after[table]
     assert builds["library"].outputs[WARMUP] == builds["prose"].outputs[WARMUP]

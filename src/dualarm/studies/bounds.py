@@ -59,6 +59,10 @@ __all__ = [
 ]
 
 METHODS = ("path", "property7", "paper")
+#: What ``qs`` allows, as the errors of :func:`inertia_bounds` and :func:`reaching_time_bound` say.
+_QS_ALLOWED = (
+    "configurations of the closed chain away from singularities (default: the desired path)"
+)
 #: Most configurations ``qs`` :func:`reaching_time_bound` takes (each costs a few eigenvalue
 #: problems, about 0.1 ms).
 MAX_CONFIGURATIONS = 100_000
@@ -210,8 +214,7 @@ def inertia_bounds(scenario: Scenario, qs: np.ndarray | None = None) -> InertiaB
             INERTIA_CACHE[key] = _inertia_bounds(system, qs)
         except (np.linalg.LinAlgError, ZeroDivisionError) as exc:
             raise ValueError(
-                f"qs: a configuration is singular ({exc}); allowed: configurations of the "
-                "closed chain away from singularities (default: the desired path)"
+                f"qs: a configuration is singular ({exc}); allowed: {_QS_ALLOWED}"
             ) from None
     b = INERTIA_CACHE[key]
     return replace(b, k_arm_lo=b.k_arm_lo.copy(), k_arm_hi=b.k_arm_hi.copy())
@@ -236,8 +239,7 @@ def _inertia_bounds(system, qs: np.ndarray) -> InertiaBounds:
         if not sv[-1] > 0.0:
             raise ValueError(
                 f"qs: J_q is singular at configuration {k} (its smallest singular value is "
-                f"{sv[-1]:.3g}), so Property 7 bounds nothing there; allowed: configurations of "
-                "the closed chain away from singularities (default: the desired path)"
+                f"{sv[-1]:.3g}), so Property 7 bounds nothing there; allowed: {_QS_ALLOWED}"
             )
         c1, c2 = max(c1, sv[0]), min(c2, sv[-1])
         lam = np.linalg.eigvalsh(reduced_dynamics(q, z, beta, lengths, geom)[0])
@@ -312,13 +314,7 @@ def reaching_time_bound(
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     if qs is not None:
         qs = _validate.rows(qs, "qs", 6, MAX_CONFIGURATIONS)
-    try:
-        b = inertia_bounds(scenario, qs)
-    except (np.linalg.LinAlgError, ZeroDivisionError) as exc:
-        raise ValueError(
-            f"qs: a configuration is singular ({exc}); allowed: configurations of the closed "
-            "chain away from singularities (default: the desired path)"
-        ) from None
+    b = inertia_bounds(scenario, qs)  # a singular configuration raises its ValueError
     k_lo, k_hi = b.kr(method)
     gains = scenario.gains
     lam_R = float(np.linalg.eigvalsh(gains.R_matrix)[0])
@@ -332,8 +328,7 @@ def reaching_time_bound(
     if not (k_lo > 0.0 and np.isfinite(k_hi) and np.isfinite(V0) and t_max >= 0.0):
         raise ValueError(
             f"qs: H is not positive definite and bounded over these configurations (k_r' = "
-            f"{k_lo:.4g}, k_r'' = {k_hi:.4g}), so (26) gives no bound; allowed: configurations "
-            "of the closed chain away from singularities (default: the desired path)"
+            f"{k_lo:.4g}, k_r'' = {k_hi:.4g}), so (26) gives no bound; allowed: {_QS_ALLOWED}"
         )
     return ReachingBound(
         t_max=float(t_max),
