@@ -34,10 +34,13 @@ from dualarm.base import validate as _validate
 from dualarm.model.arm import joint_positions
 from dualarm.model.closed_chain import object_dynamics, surface_jacobian
 from dualarm.model.params import ArmParams, System
+from dualarm.model.plant import manifold_state
+from dualarm.sim.scenario import Scenario, desired_motion
 from dualarm.views import style
 
 __all__ = [
     "draw_arm",
+    "draw_both_arms",
     "drawn_points",
     "SAMPLED_LOOP_BLOCKS",
     "draw_sampled_loop",
@@ -48,6 +51,29 @@ __all__ = [
 
 _FRAME = 0.22  # length of the frame arrows [m]
 _ARC = (0.4, 0.26, 0.2, 0.3)  # arc radii of q_i1, q_i2, q_i3, theta_ei [m]
+
+
+def draw_both_arms(scenario: Scenario, t: float) -> Figure:
+    """Both robots at time ``t`` of the scenario's desired motion (on the constraint manifold,
+    the scenario's elbows), side by side with :func:`draw_arm`'s labels: robot 1 in its own
+    frame (left), robot 2 as seen in the world frame (right).
+
+    Parameters
+    ----------
+    scenario : Scenario
+    t : float
+        Time of the desired motion (15)-(16), s, 0 <= t <= 1e4.
+    """
+    _validate.instance(scenario, "scenario", Scenario)
+    t = _validate.real(t, "t", lo=0.0, hi=1e4)
+    system = scenario.system
+    rp, _, _ = desired_motion(t, scenario.trajectory.vector, system.geometry.d3)
+    q, _ = manifold_state(rp, np.zeros(2), system.lengths, system.geom, scenario.elbow)
+    with style.context():
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
+    draw_arm(q[:3], 1, system.arm1, ax=axes[0], title="Robot 1, in its own frame")
+    draw_arm(q[3:], 2, system.arm2, ax=axes[1], title="Robot 2, seen in the world frame")
+    return fig
 
 
 def drawn_points(qi, Li, i: int = 1) -> np.ndarray:

@@ -105,3 +105,30 @@ def test_free_body_draws_the_four_forces_with_labels_and_units():
     )
     assert tips == expected  # each arrow is its force, to scale
     plt.close(fig)
+
+
+def test_both_arms_are_drawn_at_the_desired_pose_of_their_time():
+    from dualarm import paper_scenario
+    from dualarm.model.plant import manifold_state
+    from dualarm.sim.scenario import desired_motion
+    from dualarm.views.diagrams import draw_both_arms
+
+    sc = paper_scenario()
+    fig = draw_both_arms(sc, 1.0)
+    assert [ax.get_title() for ax in fig.axes] == [
+        "Robot 1, in its own frame",
+        "Robot 2, seen in the world frame",
+    ]
+    rp, _, _ = desired_motion(1.0, sc.trajectory.vector, sc.system.geometry.d3)
+    q, _ = manifold_state(rp, np.zeros(2), sc.system.lengths, sc.system.geom)
+    for i, ax in enumerate(fig.axes, start=1):
+        arm = sc.system.arm1 if i == 1 else sc.system.arm2
+        tip = drawn_points(q[3 * i - 3 : 3 * i], arm.Li, i)[3]
+        drawn = np.vstack([line.get_xydata() for line in ax.get_lines()])
+        assert np.min(np.linalg.norm(drawn - tip, axis=1)) < 1e-9  # the tip at time 1 s
+        assert f"$q_{{{i}1}}$" in {t.get_text() for t in ax.texts}
+    plt.close(fig)
+    with pytest.raises(TypeError, match="scenario"):
+        draw_both_arms("paper", 1.0)
+    with pytest.raises(ValueError, match="t"):
+        draw_both_arms(sc, -1.0)
