@@ -62,7 +62,7 @@ def draw_both_arms(scenario: Scenario, t: float) -> Figure:
     ----------
     scenario : Scenario
     t : float
-        Time of the desired motion (15)-(16), s, 0 <= t <= 1e4.
+        Time of the desired motion (38), s, 0 <= t <= 1e4.
     """
     _validate.instance(scenario, "scenario", Scenario)
     t = _validate.real(t, "t", lo=0.0, hi=1e4)
