@@ -77,14 +77,17 @@ def precompile_steps() -> list[Step]:
     """The :class:`Step` of every compiled entry point the book uses, the longest first.
 
     Building the list compiles nothing: the inputs that take a compiled call themselves (a
-    state on the constraint manifold) are made inside the steps that use them, so that a
-    process compiles only its own part (:func:`precompile_parts`)."""
+    state on the constraint manifold, and the paper's scenario, whose check of its start pose
+    solves for one) are made inside the steps that use them, so that a process compiles only
+    its own part (:func:`precompile_parts`), and the build, which asks for the list to see
+    what is missing (:func:`missing_steps`), compiles nothing itself."""
     from functools import cache
 
     import numpy as np
 
     from dualarm.model import closed_chain, reduced
     from dualarm.model.arm import arm_dynamics, arm_regressor, inverse_kinematics
+    from dualarm.model.params import System
     from dualarm.model.plant import constrained_accelerations, manifold_state
     from dualarm.sim.batch import simulate_batch
     from dualarm.sim.loop import simulate
@@ -95,10 +98,14 @@ def precompile_steps() -> list[Step]:
     from dualarm.wall.params import WallCase
     from dualarm.wall.sim import simulate_wall
 
-    sc = paper_scenario()
-    L, geom, beta = sc.system.lengths, sc.system.geom, sc.system.beta
+    system = System()  # the paper's robots and object, as in paper_scenario()
+    L, geom, beta = system.lengths, system.geom, system.beta
     z6 = np.zeros(6)
     wc = WallCase()
+
+    @cache
+    def scenario():  # the paper's (its check of the start pose compiles manifold_state)
+        return paper_scenario()
 
     @cache
     def state():  # (q, q') on the manifold (the first call compiles manifold_state)
@@ -125,6 +132,13 @@ def precompile_steps() -> list[Step]:
             reduced.joint_kinematics(q, qd, L, geom),
         )
 
+    def bounds():
+        sc = scenario()
+        return (
+            inertia_bounds(sc, path_states(sc, np.linspace(0.0, 0.1, 3)).q),
+            arm_inertia_bounds(beta[2:8], L[0], n=5),
+        )
+
     def wall():
         wq, wqd = wall_model.manifold_state(wc.arm, wc.wall, 0.0)
         return (
@@ -133,16 +147,14 @@ def precompile_steps() -> list[Step]:
         )
 
     return [
-        Step("the closed loop of Section IV (simulate)", lambda: simulate(sc, 0.01),
+        Step("the closed loop of Section IV (simulate)", lambda: simulate(scenario(), 0.01),
              "loop", 52.0),
         Step("the batch of runs over the cores (simulate_batch)",
-             lambda: simulate_batch([sc, sc], 0.01), "loop", 1.0),
+             lambda: simulate_batch([scenario()] * 2, 0.01), "loop", 1.0),
         Step("the manifold state and the KKT plant (12)-(14)", kkt, "model", 24.0),
         Step("one arm: (34), the regressor (6), the inverse kinematics", one_arm, "model", 2.0),
         Step("the chain (13)-(16) and the reduced model (17)-(21)", chain, "model", 31.0),
-        Step("the bounds of Properties 1, 4, 7 and the path states",
-             lambda: (inertia_bounds(sc, path_states(sc, np.linspace(0.0, 0.1, 3)).q),
-                      arm_inertia_bounds(beta[2:8], L[0], n=5)), "model", 3.0),
+        Step("the bounds of Properties 1, 4, 7 and the path states", bounds, "model", 3.0),
         Step("the wall problem's loop and plant (simulate_wall)", wall, "wall", 32.0),
     ]  # fmt: skip
 

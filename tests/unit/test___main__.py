@@ -111,6 +111,26 @@ def test_precompile_marks_each_group_done_and_skips_it(monkeypatch, tmp_path):
     assert out.getvalue().count("compiled already") == 2
 
 
+@pytest.mark.skipif(not jit.JIT_ENABLED, reason="nothing is compiled without the JIT")
+def test_listing_what_is_missing_compiles_nothing(tmp_path):
+    """The book build asks for the missing steps before it starts the compiling processes:
+    with an empty compile cache, that question compiles no kernel (a compile would say so on
+    stderr, dualarm.base.cold_start) and finds every group missing."""
+    code = (
+        "from dualarm.__main__ import missing_steps, precompile_steps\n"
+        "print(len(missing_steps()), len(precompile_steps()))"
+    )
+    env = dict(os.environ, DUALARM_CACHE_DIR=str(tmp_path))
+    proc = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=600
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "compiling" not in proc.stderr, proc.stderr[-2000:]
+    missing, steps = (int(n) for n in proc.stdout.split())
+    assert missing == steps > 0
+    assert not any(tmp_path.rglob("*.nbi"))  # nothing cached: nothing was compiled
+
+
 def test_precompile_parts_keep_groups_whole_and_balance_them():
     steps = _fake_steps([], ("loop", "loop", "model", "model", "wall", "small"))
     weights = {}
