@@ -26,15 +26,14 @@ by the cache's record of their last execution (or, for a chapter never executed,
 pages without code), on the core the kernels leave, and the chapters last, in the order they
 were started: as myst-nb comes to a chapter, it waits for its execution, whose executed
 notebook is then put in the cache, where myst-nb finds it. When two or more chapters are to be
-executed, the compiled
-kernels they need that the compile cache lacks are compiled first, once, over the cores
-(:func:`precompile`): two chapter kernels starting cold would each compile the same entry
-points side by side. A chapter whose execution fails is left out of the cache, and
-myst-nb reports the failure as usual (a warning, which ``-W`` makes an error, and the
-traceback in ``_build/html/reports/``), without executing it a second time. The log says
-``<chapter>: Executed notebook in <s> seconds`` for every chapter executed, as myst-nb does, and
-``<chapter>: No code cells, nothing to execute`` for a chapter without code (it is cached as it
-is, without a kernel); the cache records when each was executed.
+executed, the compiled kernels they need that the compile cache lacks are compiled first, once,
+in one process for each compile group (:func:`precompile`): two chapter kernels starting cold
+would each compile the same entry points side by side. A chapter whose execution fails is
+left out of the cache, and myst-nb reports the failure as usual (a warning, which ``-W`` makes
+an error, and the traceback in ``_build/html/reports/``), without executing it a second time.
+The log says ``<chapter>: Executed notebook in <s> seconds`` for every chapter executed, as
+myst-nb does, and ``<chapter>: No code cells, nothing to execute`` for a chapter without code
+(it is cached as it is, without a kernel); the cache records when each was executed.
 """
 
 from __future__ import annotations
@@ -166,19 +165,30 @@ def expected_cost(nb) -> int:
     return 10 * len(HEAVY_CALLS.findall(code)) + code.count("simulate")
 
 
-def precompile(workers: int = WORKERS) -> None:
-    """``python -m dualarm precompile --jobs workers`` in the build's Python: the entry points
-    the chapters use whose compile group is not in the compile cache yet, each compiled once,
-    in ``workers`` processes at once; nothing is started when the cache has them all. Its
-    report goes to the log; a failure is logged and left to the chapters, which then compile
-    what they need themselves."""
+def precompile_command(missing) -> list[str]:
+    """``python -m dualarm precompile --jobs N`` in the build's Python, one process for each
+    compile group (:attr:`dualarm.__main__.Step.group`) among the ``missing`` steps. A group is
+    compiled whole, by one process, and the groups are unequal (their
+    :attr:`~dualarm.__main__.Step.weight`): split over two processes, one of them compiles two
+    groups long after the other is done. In a process each, the groups share both cores until
+    the end: from an empty compile cache on the book's 2-core machine, 66 s and 69 s, against
+    76 s and 91 s with ``--jobs 2`` (measured in turn)."""
+    jobs = len({step.group for step in missing})
+    return [sys.executable, "-m", "dualarm", "precompile", "--jobs", str(jobs)]
+
+
+def precompile() -> None:
+    """:func:`precompile_command` for the entry points the chapters use whose compile group is
+    not in the compile cache yet, each compiled once; nothing is started when the cache has
+    them all. Its report goes to the log; a failure is logged and left to the chapters, which
+    then compile what they need themselves."""
     from dualarm.__main__ import missing_steps
 
-    if not missing_steps():
+    missing = missing_steps()
+    if not missing:
         return
     t0 = time.monotonic()
-    cmd = [sys.executable, "-m", "dualarm", "precompile", "--jobs", str(workers)]
-    done = subprocess.run(cmd, capture_output=True, text=True)
+    done = subprocess.run(precompile_command(missing), capture_output=True, text=True)
     for line in (done.stdout + done.stderr).splitlines():
         if line.strip():
             logger.info(f"[chapter_cache] {line}")
