@@ -9,6 +9,7 @@ numbers:
   :func:`dualarm.sliding1d.force_loop_1d`), beside the limit 2 / m_hat of the "+ B f" recursion
   alone;
 * :func:`observed_force_gain_limit`: where the simulated loop gives way, by bisection;
+* :func:`force_runs_from_rest`: runs at several K_f that start at rest against the wall;
 * :func:`layer_error_bound`: the bound |e(t)| <= |e(t_1)| e^{-lam (t - t_1)} + (Delta / lam)
   (1 - e^{-lam (t - t_1)}) that holds once |s| <= Delta from t_1 on, with the transient in it;
 * :func:`layer_chatters`: whether the sampled boundary layer is thinner than its limit
@@ -26,6 +27,7 @@ from dualarm.base import validate as _validate
 from dualarm.sliding1d import (
     SlidingCase,
     SlidingRun,
+    at_rest_against_wall,
     guaranteed_precision,
     min_boundary_layer,
     simulate_1d,
@@ -36,6 +38,7 @@ __all__ = [
     "force_loop_gain_limit",
     "force_run_converges",
     "observed_force_gain_limit",
+    "force_runs_from_rest",
     "LayerErrorBound",
     "layer_error_bound",
     "layer_chatters",
@@ -117,6 +120,26 @@ def observed_force_gain_limit(
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if converges(mid) else (lo, mid)
     return lo, hi
+
+
+def force_runs_from_rest(case: SlidingCase, K_f, f0: float, t_final: float) -> list[SlidingRun]:
+    """One force-mode run of ``t_final`` s for each gain of ``K_f`` [1/kg], each starting at
+    rest against the wall with contact force ``f0`` [N]
+    (:func:`dualarm.sliding1d.at_rest_against_wall`); everything else is ``case``'s.
+
+    Raises
+    ------
+    ValueError
+        If ``K_f`` is empty or holds a gain that is not positive, or ``f0`` is negative.
+    """
+    case = _case(case)
+    gains = [_validate.real(k, "K_f", lo=0.0, lo_open=True) for k in np.atleast_1d(K_f)]
+    if not gains:
+        raise ValueError("K_f must hold at least one gain, got none")
+    f0 = _validate.real(f0, "f0", lo=0.0)
+    t_final = _validate.real(t_final, "t_final", lo=0.0, hi=100.0, lo_open=True)
+    start = replace(case, x0=at_rest_against_wall(case.plant, f0))
+    return [simulate_1d(replace(start, gains=replace(start.gains, K_f=k)), t_final) for k in gains]
 
 
 @dataclass(frozen=True)

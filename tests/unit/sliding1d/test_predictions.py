@@ -103,3 +103,20 @@ def test_a_thin_layer_chatters_exactly_below_its_limit(eta, Ts):
     case = replace(case, gains=replace(case.gains, lam=5.0, eta=eta, Delta=0.005))
     tv = s1.simulate_1d(case, 1.5).total_variation(0.75)
     assert pr.layer_chatters(case) == (tv > 100.0), (s1.min_boundary_layer(case), tv)
+
+
+def test_force_runs_from_rest_start_at_f0_with_each_gain_and_nothing_else_changed():
+    """Each run starts at rest with the wall pressing f0 (the force of its first sample), at
+    its own K_f, with the case's other values; bad gains and forces are refused by name."""
+    case = s1.contact_case(8.0)
+    runs = pr.force_runs_from_rest(case, (1.9, 2.1), f0=8.0, t_final=0.02)
+    assert [r.case.gains.K_f for r in runs] == [1.9, 2.1]
+    for r in runs:
+        assert r.f[0] == pytest.approx(8.0, rel=1e-9) and r.t[-1] == pytest.approx(0.02)
+        assert replace(r.case, x0=case.x0, gains=case.gains) == case
+    assert np.array_equal(runs[0].t, runs[1].t)
+    for bad, name in ((dict(K_f=()), "K_f"), (dict(K_f=(1.0, -1.0)), "K_f"),
+                      (dict(f0=-1.0), "f0"), (dict(t_final=0.0), "t_final")):  # fmt: skip
+        kw = dict(K_f=(1.0,), f0=8.0, t_final=0.02) | bad
+        with pytest.raises(ValueError, match=name):
+            pr.force_runs_from_rest(case, **kw)
