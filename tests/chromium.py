@@ -33,8 +33,10 @@ CHROMIUM_ARGS = [
 ]
 #: With these, Chromium draws its 2D canvases and composites its pages on the CPU. This machine
 #: has no GPU, and SwiftShader GL, its emulation in software, costs more CPU than the CPU
-#: rasteriser: visits of the four pages with charts took 54 CPU-s instead of 83. WebGL
-#: (viser's 3D viewer) needs SwiftShader, so only the browsers of pages without WebGL use them.
+#: rasteriser: visits of the four pages with charts took 54 CPU-s instead of 83. A page that
+#: runs WebGL (viser's 3D viewer) is the exception: WebGL runs on SwiftShader in either browser,
+#: and composited on the CPU its every frame is read back from the emulated GPU (chapter 09's
+#: replay test: 31 CPU-s instead of 21), so those pages open in :func:`gl_browser`.
 CPU_DRAWING = ("--disable-accelerated-2d-canvas", "--disable-gpu-compositing")
 #: The suite's arguments with :data:`CPU_DRAWING`: the browsers of pages without WebGL.
 CPU_DRAWING_ARGS = [*CHROMIUM_ARGS, *CPU_DRAWING]
@@ -74,8 +76,9 @@ def serve(directory: Path):
 
 
 @pytest.fixture(scope="session")
-def gl_browser():
-    """Headless Debian Chromium through playwright, with WebGL (on SwiftShader GL)."""
+def chromium_type():
+    """playwright's Chromium launcher, started once for the session; it launches Debian's
+    Chromium (:data:`CHROMIUM`), never a downloaded one."""
     if not Path(CHROMIUM).exists():
         pytest.fail(
             f"{CHROMIUM} not found: install Debian's chromium (apt-get install -y chromium) "
@@ -84,18 +87,29 @@ def gl_browser():
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        try:
-            yield b
-        finally:
-            b.close()
+        yield p.chromium
 
 
 @pytest.fixture(scope="session")
-def browser(gl_browser):
-    """The session's Chromium (:func:`gl_browser`); tests/browser/ draws on the CPU instead
-    (:data:`CPU_DRAWING`), but where a page needs WebGL."""
-    return gl_browser
+def browser(chromium_type):
+    """The session's headless Chromium for every page without WebGL: it draws on the CPU
+    (:data:`CPU_DRAWING`)."""
+    b = chromium_type.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
+    try:
+        yield b
+    finally:
+        b.close()
+
+
+@pytest.fixture(scope="session")
+def gl_browser(chromium_type):
+    """Headless Chromium that composites on SwiftShader GL, for the pages that run WebGL
+    (viser's 3D viewer; see :data:`CPU_DRAWING`); the others open in :func:`browser`."""
+    b = chromium_type.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+    try:
+        yield b
+    finally:
+        b.close()
 
 
 @contextlib.contextmanager

@@ -8,20 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS, open_offline_page, serve
+from tests.chromium import open_offline_page, serve
 from tests.schedule import background
-
-
-@pytest.fixture(scope="session")
-def browser(gl_browser):
-    """The browser tests' Chromium: it draws on the CPU (:data:`tests.chromium.CPU_DRAWING`),
-    as none of their pages runs WebGL but the 3D replay (tests/browser/test_simulation.py,
-    which asks for ``gl_browser``)."""
-    b = gl_browser.browser_type.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
-    try:
-        yield b
-    finally:
-        b.close()
 
 
 @background()

@@ -170,26 +170,20 @@ def _latency(page) -> dict:
     return out
 
 
-def test_release_to_redraw_of_the_8_s_run(gl_browser, offline_page, pages):
+def test_release_to_redraw_of_the_8_s_run(offline_page, pages):
     """Chapter 09's explorer at the paper's 8 s run: the median time from a slider's release to
     the frame after the redrawn dashboard, printed with its parts (the worker's run, the answer,
     the curves, the panels' data set, their canvases drawn) and the machine's load, and held
     under LATENCY_CEILING_MS (BUSY_CEILING_MS above CI_LOAD) in the browser tests' Chromium,
     which draws its canvases on the CPU (``CPU_DRAWING``), as a reader's browser draws them on
-    its GPU; the figure with the canvases on SwiftShader GL (a GPU emulated in software: slower
-    than the CPU rasteriser) is printed beside it."""
-    from tests.chromium import open_offline_page
-
+    its GPU."""
     with offline_page(pages["gain"]) as page:
-        direct = _latency(page)
-    with open_offline_page(gl_browser, pages["gain"]) as page:
-        emulated = _latency(page)
+        m = _latency(page)
         assert page.outside == []
-    for name, m in (("canvas on the CPU", direct), ("canvas on SwiftShader GL", emulated)):
-        print(f"\nrelease to redrawn dashboard, 8 s run, {name}: median {m['ms']:.0f} ms (min "
-              f"{m['min']:.0f}, max {m['max']:.0f}; load {m['load']:.1f}); worker's run "
-              f"{m['runMs']:.0f} ms, answer at {m['waitMs']:.0f} ms, curves {m['curvesMs']:.0f} "
-              f"ms, panels' data set at {m['setMs']:.0f} ms, drawn at {m['paintMs']:.0f} "
-              "ms")  # fmt: skip
-    limit = LATENCY_CEILING_MS if direct["load"] <= CI_LOAD else BUSY_CEILING_MS
-    assert direct["ms"] < limit, f"median {direct['ms']:.0f} ms at a load of {direct['load']:.1f}"
+    print(f"\nrelease to redrawn dashboard, 8 s run: median {m['ms']:.0f} ms (min "
+          f"{m['min']:.0f}, max {m['max']:.0f}; load {m['load']:.1f}); worker's run "
+          f"{m['runMs']:.0f} ms, answer at {m['waitMs']:.0f} ms, curves {m['curvesMs']:.0f} "
+          f"ms, panels' data set at {m['setMs']:.0f} ms, drawn at {m['paintMs']:.0f} "
+          "ms")  # fmt: skip
+    limit = LATENCY_CEILING_MS if m["load"] <= CI_LOAD else BUSY_CEILING_MS
+    assert m["ms"] < limit, f"median {m['ms']:.0f} ms at a load of {m['load']:.1f}"

@@ -210,10 +210,11 @@ def test_iframe_points_at_the_local_server(server):
 
 
 @pytest.mark.browser
-def test_live_viewer_play_button_in_the_browser(server, result, browser):
-    """The viser page from the live server: a canvas, and its "Play" checkbox starts the replay."""
+def test_live_viewer_play_button_in_the_browser(server, result, gl_browser):
+    """The viser page from the live server (WebGL: ``gl_browser``): a canvas, and its "Play"
+    checkbox starts the replay."""
     rep = Replay(Scene3D(server, result.scenario.system), result, fps=30.0)
-    context = browser.new_context(viewport={"width": 1200, "height": 800})
+    context = gl_browser.new_context(viewport={"width": 1200, "height": 800})
     outside: list[str] = []
     context.on(
         "request",
