@@ -13,11 +13,13 @@ done by then.
 from __future__ import annotations
 
 import threading
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
-from tests import load_tool
+from tests import ROOT, load_tool
+from tests.chromium import open_offline_page
 from tests.lab.server import run_jupyterlab
 from tests.schedule import background
 
@@ -48,3 +50,41 @@ def jupyterlab(tmp_path_factory):
     """One JupyterLab server for the session (see :func:`run_jupyterlab`)."""
     with run_jupyterlab(tmp_path_factory.mktemp("lab")) as lab:
         yield lab
+
+
+#: The chapter the JupyterLab tests open from the file browser: the transfer chapter, whose live
+#: explorer tests/lab/test_wall_explorer.py runs.
+LAB_CHAPTER = "14_wall_transfer.md"
+
+
+@dataclass(frozen=True)
+class OpenedChapter:
+    """JupyterLab's page with :data:`LAB_CHAPTER` opened, and the chapter's file as it was
+    before (a test must not write it: autosave is off in the tests' settings)."""
+
+    page: object
+    path: Path
+    text: bytes
+
+
+@pytest.fixture(scope="session")
+def opened_chapter(jupyterlab, browser):
+    """JupyterLab in headless Chromium with :data:`LAB_CHAPTER` opened as a reader opens it, by
+    double-clicks in the file browser (``book``, then the chapter). One page for the session:
+    tests/lab/test_jupyterlab.py checks that the chapter opened as a notebook, and
+    tests/lab/test_wall_explorer.py runs its live explorer there. ``page.outside`` lists every
+    request and websocket to another host since the page was opened."""
+    path = ROOT / "book" / LAB_CHAPTER
+    text = path.read_bytes()
+    with open_offline_page(
+        browser,
+        jupyterlab.lab_url(workspace="chapter"),
+        viewport={"width": 1400, "height": 1000},
+        wait_until="domcontentloaded",
+        timeout=120_000,
+        local_websockets=True,
+    ) as page:
+        listing = page.locator(".jp-DirListing-content")
+        listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
+        listing.get_by_text(LAB_CHAPTER, exact=True).dblclick(timeout=60_000)
+        yield OpenedChapter(page, path, text)

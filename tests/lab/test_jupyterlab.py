@@ -6,7 +6,8 @@ the default viewer of Markdown files. The test starts that server on 127.0.0.1 w
 with the user's own JupyterLab settings and workspaces kept out of the way, checks the override
 through the settings and contents REST APIs, and then double-clicks a chapter in the file
 browser of headless Chromium and waits for a notebook panel. The server is the session's
-``jupyterlab`` fixture (tests/lab/conftest.py).
+``jupyterlab`` fixture, the page with the chapter opened its ``opened_chapter``
+(tests/lab/conftest.py), which tests/lab/test_wall_explorer.py goes on with.
 """
 
 from __future__ import annotations
@@ -38,25 +39,19 @@ def test_chapter_is_served_as_a_notebook(jupyterlab):
     assert any(c["cell_type"] == "code" for c in model["content"]["cells"])
 
 
-def test_double_click_opens_a_notebook(jupyterlab, browser):
-    context = browser.new_context(viewport={"width": 1400, "height": 900})
-    page = context.new_page()
-    try:
-        url = f"{jupyterlab.base}lab?token={jupyterlab.token}"
-        page.goto(url, wait_until="domcontentloaded", timeout=120_000)
-        listing = page.locator(".jp-DirListing-content")
-        listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
-        listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
-        panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
-        panel.first.wait_for(state="visible", timeout=120_000)
-        # The tab shows the chapter, and no text editor was opened instead.
-        tab = page.locator(".lm-TabBar-tab", has_text=re.compile(re.escape(CHAPTER)))
-        assert tab.count() >= 1
-        assert page.locator(".jp-MainAreaWidget .jp-FileEditor:visible").count() == 0
-        # JupyterLab renders the cells of a long notebook lazily: wait for more than one.
-        page.wait_for_function(
-            "() => document.querySelectorAll('.jp-NotebookPanel .jp-Cell').length > 1",
-            timeout=60_000,
-        )
-    finally:
-        context.close()
+def test_double_click_opens_a_notebook(opened_chapter):
+    page = opened_chapter.page
+    panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
+    panel.first.wait_for(state="visible", timeout=120_000)
+    # The tab shows the chapter, and no text editor was opened instead.
+    name = opened_chapter.path.name
+    tab = page.locator(".lm-TabBar-tab", has_text=re.compile(re.escape(name)))
+    assert tab.count() >= 1
+    assert page.locator(".jp-MainAreaWidget .jp-FileEditor:visible").count() == 0
+    # JupyterLab renders the cells of a long notebook lazily: wait for more than one.
+    page.wait_for_function(
+        "() => document.querySelectorAll('.jp-NotebookPanel .jp-Cell').length > 1",
+        timeout=60_000,
+    )
+    assert page.outside == []
+    assert opened_chapter.path.read_bytes() == opened_chapter.text

@@ -1,9 +1,10 @@
 """Live: the transfer chapter's sliders re-simulate in JupyterLab when one is released.
 
 The session's JupyterLab server (``jupyterlab`` in tests/lab/conftest.py, started as the README
-says) opens book/14_wall_transfer.md as a notebook in headless Chromium; only the cell of the
-live explorer is run (it imports what it needs), then its K_f slider is released once with the
-keyboard (the sliders have ``continuous_update=False``). The status line must then report the
+says) has book/14_wall_transfer.md open as a notebook in headless Chromium (``opened_chapter``,
+which tests/lab/test_jupyterlab.py checks first); only the cell of the live explorer is run
+(it imports what it needs), then its K_f slider is released once with the keyboard (the
+sliders have ``continuous_update=False``). The status line must then report the
 new K_f with the run's outcome, and the picture must be replaced in place. No request and no
 websocket leaves 127.0.0.1; the kernels are shut down afterwards, and the chapter's file is not
 written (autosave is off in the test's settings).
@@ -14,11 +15,6 @@ from __future__ import annotations
 import contextlib
 
 import pytest
-
-from tests import ROOT
-from tests.chromium import open_offline_page
-
-CHAPTER = "14_wall_transfer.md"
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(900)]
 
@@ -34,56 +30,44 @@ _STATE = """
 """
 
 
-def test_live_wall_explorer_resimulates_on_release(jupyterlab, browser):
-    chapter = ROOT / "book" / CHAPTER
-    text = chapter.read_bytes()
+def test_live_wall_explorer_resimulates_on_release(jupyterlab, opened_chapter):
+    page = opened_chapter.page
     try:
-        with open_offline_page(
-            browser,
-            jupyterlab.lab_url(workspace="wall"),
-            viewport={"width": 1400, "height": 1000},
-            wait_until="domcontentloaded",
+        page.wait_for_selector(
+            ".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000
+        )
+        cell = page.locator(".jp-CodeCell").filter(has_text="live_wall_explorer()").first
+        cell.scroll_into_view_if_needed(timeout=60_000)
+        cell.locator(".jp-InputPrompt").first.click()
+        page.keyboard.press("Control+Enter")  # this cell only
+        page.wait_for_function(
+            f"() => {{ const s = ({_STATE})(); return s && s.src && s.sliders === 6; }}",
+            timeout=300_000,
+        )
+        before = page.evaluate(_STATE)
+        assert "K_f = 0.3 1/kg" in before["status"] and "completed" in before["status"]
+        assert "disabled" not in before["status"]  # a kernel is behind it here
+        # the picture's widget (an <img> with alt text inside an HTML widget)
+        page.evaluate("() => { document.querySelector('.dualarm-wall-live img')"
+                      ".closest('.widget-html').dataset.mark = '1'; }")  # fmt: skip
+        slider = page.locator(".dualarm-wall-live .widget-slider").filter(has_text="K_f")
+        handle = slider.first.locator(".noUi-handle")
+        handle.scroll_into_view_if_needed()
+        handle.focus()
+        page.keyboard.press("ArrowRight")  # one step of K_f, sent on release
+        page.wait_for_function(
+            "(old) => { const s = (" + _STATE + ")(); "
+            "return s && s.src !== old.src && s.status !== old.status; }",
+            arg=before,
             timeout=120_000,
-            local_websockets=True,
-        ) as page:
-            listing = page.locator(".jp-DirListing-content")
-            listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
-            listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
-            page.wait_for_selector(
-                ".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=120_000
-            )
-            cell = page.locator(".jp-CodeCell").filter(has_text="live_wall_explorer()").first
-            cell.scroll_into_view_if_needed(timeout=60_000)
-            cell.locator(".jp-InputPrompt").first.click()
-            page.keyboard.press("Control+Enter")  # this cell only
-            page.wait_for_function(
-                f"() => {{ const s = ({_STATE})(); return s && s.src && s.sliders === 6; }}",
-                timeout=300_000,
-            )
-            before = page.evaluate(_STATE)
-            assert "K_f = 0.3 1/kg" in before["status"] and "completed" in before["status"]
-            assert "disabled" not in before["status"]  # a kernel is behind it here
-            # the picture's widget (an <img> with alt text inside an HTML widget)
-            page.evaluate("() => { document.querySelector('.dualarm-wall-live img')"
-                          ".closest('.widget-html').dataset.mark = '1'; }")  # fmt: skip
-            slider = page.locator(".dualarm-wall-live .widget-slider").filter(has_text="K_f")
-            handle = slider.first.locator(".noUi-handle")
-            handle.scroll_into_view_if_needed()
-            handle.focus()
-            page.keyboard.press("ArrowRight")  # one step of K_f, sent on release
-            page.wait_for_function(
-                "(old) => { const s = (" + _STATE + ")(); "
-                "return s && s.src !== old.src && s.status !== old.status; }",
-                arg=before,
-                timeout=120_000,
-            )
-            after = page.evaluate(_STATE)
-            readout = slider.first.locator(".widget-readout").inner_text().strip()
-            same = page.evaluate(
-                "() => document.querySelector('.dualarm-wall-live img')"
-                ".closest('.widget-html').dataset.mark"
-            )
-            outside = list(page.outside)
+        )
+        after = page.evaluate(_STATE)
+        readout = slider.first.locator(".widget-readout").inner_text().strip()
+        same = page.evaluate(
+            "() => document.querySelector('.dualarm-wall-live img')"
+            ".closest('.widget-html').dataset.mark"
+        )
+        outside = list(page.outside)
     finally:
         with contextlib.suppress(OSError):
             jupyterlab.stop_kernels()
@@ -91,4 +75,4 @@ def test_live_wall_explorer_resimulates_on_release(jupyterlab, browser):
     assert k_f > 0.3 and f"K_f = {k_f:g} 1/kg" in after["status"], (readout, after)
     assert same == "1"  # the same picture widget, its image replaced in place
     assert outside == []
-    assert chapter.read_bytes() == text
+    assert opened_chapter.path.read_bytes() == opened_chapter.text
