@@ -19,8 +19,7 @@ from pathlib import Path
 import pytest
 
 from tests import ROOT, load_tool
-from tests.chromium import open_offline_page
-from tests.lab.server import run_jupyterlab
+from tests.lab.server import open_chapter, run_jupyterlab
 from tests.schedule import background
 
 #: Set by :func:`quiet_machine`: the releases may be timed now.
@@ -70,21 +69,11 @@ class OpenedChapter:
 @pytest.fixture(scope="session")
 def opened_chapter(jupyterlab, browser):
     """JupyterLab in headless Chromium with :data:`LAB_CHAPTER` opened as a reader opens it, by
-    double-clicks in the file browser (``book``, then the chapter). One page for the session:
-    tests/lab/test_jupyterlab.py checks that the chapter opened as a notebook, and
+    double-clicks in the file browser (:func:`tests.lab.server.open_chapter`). One page for the
+    session: tests/lab/test_jupyterlab.py checks that the chapter opened as a notebook, and
     tests/lab/test_wall_explorer.py runs its live explorer there. ``page.outside`` lists every
     request and websocket to another host since the page was opened."""
     path = ROOT / "book" / LAB_CHAPTER
     text = path.read_bytes()
-    with open_offline_page(
-        browser,
-        jupyterlab.lab_url(workspace="chapter"),
-        viewport={"width": 1400, "height": 1000},
-        wait_until="domcontentloaded",
-        timeout=120_000,
-        local_websockets=True,
-    ) as page:
-        listing = page.locator(".jp-DirListing-content")
-        listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
-        listing.get_by_text(LAB_CHAPTER, exact=True).dblclick(timeout=60_000)
+    with open_chapter(browser, jupyterlab, LAB_CHAPTER, workspace="chapter") as page:
         yield OpenedChapter(page, path, text)

@@ -22,8 +22,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tests import ROOT
-from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS, open_offline_page
-from tests.lab.server import run_jupyterlab
+from tests.chromium import CHROMIUM, CPU_DRAWING_ARGS
+from tests.lab.server import open_chapter, run_jupyterlab
 
 CHAPTER = "09_simulation.md"
 #: Seconds the releases wait for the machine to be quiet (tests/lab/conftest.py ``QUIET``).
@@ -111,14 +111,7 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
         t_start = time.monotonic()
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CPU_DRAWING_ARGS)
         try:
-            with open_offline_page(
-                browser,
-                lab.lab_url(workspace="explorer"),
-                viewport={"width": 1400, "height": 1000},
-                wait_until="domcontentloaded",
-                timeout=120_000,
-                local_websockets=True,
-            ) as page:
+            with open_chapter(browser, lab, CHAPTER, workspace="explorer") as page:
                 release = _release(page, t_start, quiet)
         finally:
             browser.close()
@@ -128,9 +121,6 @@ def release_slider(tmp: Path, quiet: threading.Event | None = None) -> Release:
 
 
 def _release(page, t_start: float, quiet: threading.Event | None) -> Release:
-    listing = page.locator(".jp-DirListing-content")
-    listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
-    listing.get_by_text(CHAPTER, exact=True).dblclick(timeout=60_000)
     panel = page.locator(".jp-NotebookPanel").filter(has=page.locator(".jp-Cell"))
     panel.first.wait_for(state="visible", timeout=120_000)
     # Wait for the kernel; select the explorer's cell; Run > Run All Above Selected Cell,

@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from tests import ROOT
+from tests.chromium import open_offline_page
 
 
 @dataclass
@@ -134,3 +135,23 @@ def _stop_jupyterlab(proc: subprocess.Popen, lab: LabServer) -> None:
             os.killpg(proc.pid, sig)
             with contextlib.suppress(subprocess.TimeoutExpired):
                 proc.wait(timeout=5)
+
+
+@contextlib.contextmanager
+def open_chapter(browser, lab: LabServer, chapter: str, workspace: str):
+    """JupyterLab's page at ``workspace`` (a fresh layout), 1400 x 1000, that may not leave
+    127.0.0.1 (:func:`tests.chromium.open_offline_page`; its websockets to the server are
+    allowed), with book/``chapter`` opened as a reader opens it: a double-click on ``book`` in
+    the file browser, then one on the chapter. Yields the page; closed afterwards."""
+    with open_offline_page(
+        browser,
+        lab.lab_url(workspace=workspace),
+        viewport={"width": 1400, "height": 1000},
+        wait_until="domcontentloaded",
+        timeout=120_000,
+        local_websockets=True,
+    ) as page:
+        listing = page.locator(".jp-DirListing-content")
+        listing.get_by_text("book", exact=True).dblclick(timeout=120_000)
+        listing.get_by_text(chapter, exact=True).dblclick(timeout=60_000)
+        yield page
