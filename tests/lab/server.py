@@ -68,7 +68,8 @@ def _free_port() -> int:
 def run_jupyterlab(tmp: Path):
     """``JUPYTER_CONFIG_PATH=.jupyter jupyter lab`` from the repository root, exactly as in the
     README, on 127.0.0.1 with a random token; the user's own configuration, settings, workspaces
-    and runtime files are kept out of the way in ``tmp``. Yields a :class:`LabServer`."""
+    and runtime files are kept out of the way in ``tmp``, and so are the checkpoints of the
+    chapters it opens. Yields a :class:`LabServer`."""
     port, token = _free_port(), secrets.token_hex(16)
     # No autosave: an open chapter would otherwise be saved back through jupytext, which
     # rewrites its header (jupytext_version, line wrapping) in the repository's book/.
@@ -92,6 +93,8 @@ def run_jupyterlab(tmp: Path):
         f"--ServerApp.port={port}",
         "--ServerApp.port_retries=0",
         f"--IdentityProvider.token={token}",
+        # JupyterLab checkpoints a notebook as it opens it: into tmp, not beside the chapters
+        f"--FileCheckpoints.checkpoint_dir={tmp / 'checkpoints'}",
     ]
     # The repository's settings do not allow root (JupyterLab's default); CI containers run as
     # root, so the tests say so themselves.
