@@ -19,10 +19,12 @@ Each visit gathers what several tests assert, so that no page is loaded twice:
 * the page at 400 px (a phone; tests/browser/test_narrow.py and tests/browser/test_explorers.py):
   what is cut or off the screen, and how far each explorer reaches past the article's column.
 
-A visit loads the page at 1200 px, inspects it, runs axe-core and lists the images' alt text,
-then narrows the viewport to 400 px and probes the layout there, and widens it back to 1200 px
-before trying the controls (so that they act on the layout they had when loaded, and the probe
-sees the page as loaded, before any control has moved). The page follows the resize as it
+A visit loads the page at 1200 px, inspects it, runs axe-core, lists the images' alt text and
+marks the enabled controls, then narrows the viewport to 400 px and probes the layout there. A
+page with controls is widened back to 1200 px before they are tried (so that they act on the
+layout they had when loaded, and the probe sees the page as loaded, before any control has
+moved); a page without (most of them) is left narrow, as a relayout of a page full of
+typeset math costs about a second of CPU. The page follows the resize as it
 follows a phone's rotation: the theme and the book's CSS by media queries, the explorers' charts
 by their resize observers, and tools/static/dualarm.js restacks the wide tables on every
 resize; so the probe at 400 px finds what a fresh load at 400 px would (for the stacked
@@ -364,18 +366,21 @@ def resize(page, viewport: dict) -> None:
     page.evaluate(_TWO_FRAMES)
 
 
-def _look_narrow(page, result: PageVisit) -> None:
-    """The page at :data:`NARROW`: what is cut or off the screen, and each explorer's fit."""
+def _look_narrow(page, result: PageVisit, *, widen_back: bool) -> None:
+    """The page at :data:`NARROW`: what is cut or off the screen, and each explorer's fit;
+    then back at :data:`WIDE` if ``widen_back``."""
     resize(page, NARROW)
     result.narrow_width = page.evaluate("() => window.innerWidth")
     result.narrow = page.evaluate(OFF_SCREEN, NARROW_SKIP)
     result.explorers = page.evaluate(EXPLORER_FIT, EXPLORER_ROOTS)
-    resize(page, WIDE)
+    if widen_back:
+        resize(page, WIDE)
 
 
-def _try_controls(page) -> list[Control]:
+def _try_controls(page, count: int) -> list[Control]:
+    """Try each of the ``count`` controls that :data:`CONTROLS` marked."""
     controls = []
-    for k in range(page.evaluate(CONTROLS)):
+    for k in range(count):
         el = page.locator(f'[data-dualarm-probe="{k}"]')
         el.scroll_into_view_if_needed()
         before = page.evaluate(VIEW, str(k))
@@ -446,15 +451,17 @@ def loaded_files(urls: list[str], html: Path, base_url: str) -> dict[str, int]:
 def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str = "") -> PageVisit:
     """Open ``url`` in ``tab`` (whose context lists ``outside``), inspect the
     page (and, with ``html``, the book's folder served at ``base_url``, what it loads), run
-    axe-core on it, list the alt text of its output images, probe its layout at 400 px, then
-    try each of its enabled controls at 1200 px (see the module docstring for the order); what
-    it loaded is read last, so that what the page fetches late (MathJax's fonts, the widgets'
-    modules) is counted however slowly the machine runs."""
+    axe-core on it, list the alt text of its output images, mark its enabled controls, probe its
+    layout at 400 px, then try each of the controls back at 1200 px (see the module docstring
+    for the order); what it loaded is read last, so that what the page fetches late (MathJax's
+    fonts, the widgets' modules) is counted however slowly the machine runs."""
     result = PageVisit(rel)
     t0 = time.monotonic()
     tab.problems = result.problems
     start = len(tab.context.outside)
     page = tab.page
+    if page.viewport_size != WIDE:  # the last visit left it narrow: cheap on a blank page
+        page.set_viewport_size(dict(WIDE))
     page.goto(url, wait_until="load", timeout=60_000)
     report = page.evaluate(INSPECT)
     result.problems.extend(report.pop("problems"))
@@ -463,8 +470,9 @@ def visit(tab: _Tab, url: str, rel: str, html: Path | None = None, base_url: str
     result.axe = page.evaluate(AXE)
     page.evaluate(EXPLORERS_READY)
     result.output_images = [(inside, alt) for inside, alt in page.evaluate(OUTPUT_IMAGES)]
-    _look_narrow(page, result)
-    result.controls = _try_controls(page)
+    count = page.evaluate(CONTROLS)  # marked on the page as loaded
+    _look_narrow(page, result, widen_back=count > 0)
+    result.controls = _try_controls(page, count)
     page.wait_for_timeout(300)  # let late console messages arrive
     if html is not None:  # at the end: what the page loads late (fonts, modules) is in by now
         result.loads = loaded_files(page.evaluate(LOADED), html, base_url)
