@@ -58,9 +58,9 @@ from dualarm.views.explorer_ui import (
     slider_row,
     status_html,
 )
-from dualarm.views.png_dashboards import figure_png, palette_png
+from dualarm.views.png_dashboards import palette_png
 from dualarm.views.sliders import SliderSpec
-from dualarm.views.sliding1d_plots import run_panel
+from dualarm.views.sliding1d_plots import RunPanel1D
 
 __all__ = [
     "SLIDERS_1D",
@@ -209,6 +209,7 @@ def explorer_update_1d(
     base_case: SlidingCase | None = None,
     *,
     draw: bool = True,
+    panel: RunPanel1D | None = None,
 ) -> Explorer1DOutput:
     """Simulate the case of the slider ``values`` and draw its panel; never raises for bad
     values (the message says what is wrong instead).
@@ -222,14 +223,24 @@ def explorer_update_1d(
     base_case : SlidingCase, optional
     draw : bool
         Draw the panel (:func:`dualarm.views.sliding1d_plots.run_panel`) and keep its PNG.
+    panel : RunPanel1D, optional
+        The figure to redraw in place (of ``mode``), as an explorer keeps one; default: a new one.
     """
+    if panel is not None and not isinstance(panel, RunPanel1D):
+        raise TypeError(f"panel must be a RunPanel1D, got {type(panel).__name__}")
+    if panel is not None and panel.mode != mode:
+        raise ValueError(f"panel shows {panel.mode} runs, but mode is {mode!r}")
     try:
         case = case_from_values(values, mode, base_case)
     except (TypeError, ValueError) as exc:
         return Explorer1DOutput(dict(values), None, None, b"", f"invalid setting: {exc}", False)
     run = simulate_1d(case, T_FINAL_1D[mode])
     msg, ok = _describe(run)
-    png = figure_png(run_panel(run)) if draw else b""
+    png = b""
+    if draw:
+        panel = panel if panel is not None else RunPanel1D(mode)
+        panel.update(run)
+        png = panel.png()
     return Explorer1DOutput(dict(values), case, run, png, msg, ok)
 
 
@@ -289,6 +300,7 @@ class LiveExplorer1D(w.VBox):
         self.status.add_class("dualarm-status")
         self.image = w.HTML(layout=full_width(max_width="640px"))
         self.last: Explorer1DOutput | None = None
+        self._panel = RunPanel1D(self.mode)  # one figure, redrawn at every release
         for s in self.sliders.values():
             s.observe(lambda _c: self.update(), names="value")
         rows = [
@@ -315,7 +327,7 @@ class LiveExplorer1D(w.VBox):
 
     def update(self) -> Explorer1DOutput:
         """Re-simulate with the slider values and redraw in place."""
-        out = explorer_update_1d(self.values(), self.mode, self.base_case)
+        out = explorer_update_1d(self.values(), self.mode, self.base_case, panel=self._panel)
         self.last = out
         if out.png:
             alt = f"{PANEL_ALT_1D[self.mode]}. {out.message}"
@@ -390,9 +402,11 @@ class StaticGrid1D:
             self.axes[k].index(start[k]) if k in start else _index(self.axes[k], self.chapter[k])
             for k in self.axes
         ]
+        panel = RunPanel1D(mode)  # one figure, redrawn for each grid point
+        grid = itertools.product(*self.axes.values())
         self.outputs = [
-            explorer_update_1d(dict(zip(self.axes, point, strict=True)), mode, base_case)
-            for point in itertools.product(*self.axes.values())
+            explorer_update_1d(values, mode, base_case, panel=panel)
+            for values in (dict(zip(self.axes, point, strict=True)) for point in grid)
         ]
         self.html = self._html(mode)
 
