@@ -1,13 +1,15 @@
 """The explorers' figures drawn in the kernel with matplotlib, redrawn in place as PNG.
 
-Two figures, each built once and then redrawn by moving its artists (no new figure, and after
-the first draw no new layout), so that a slider release costs a fraction of drawing anew:
+Two figures, each built once and then redrawn by moving its artists (no new figure), so that
+a slider release costs a fraction of drawing anew:
 
 * :class:`Dashboard`, the gain explorer's 4 x 2 panels (Figs. 3-8 of the paper) where uPlot is
   not vendored, and the panels of the precomputed grids (:mod:`dualarm.views.static_grids`);
-  :func:`dashboard` draws one new;
+  :func:`dashboard` draws one new. After its first draw it keeps its layout and pictures of
+  its legends;
 * :class:`ReachingView`, the reaching explorer's ||s(t)|| against the envelope (28) and t_max
-  (26) (:func:`dualarm.views.plots.reaching_phase`).
+  (26) (:func:`dualarm.views.plots.reaching_phase`), and the panels of the reaching grid. It
+  lays out every redraw, as its legend's numbers change: a redraw is the figure drawn anew.
 
 :func:`canvas_png` and :func:`figure_png` turn a figure into PNG bytes, and :func:`palette_png`
 makes a PNG that a page stores a third of the size; :data:`ALT` holds the alt text that goes
@@ -288,7 +290,9 @@ def palette_png(png: bytes, colours: int = 256) -> bytes:
 class ReachingView:
     """The reaching explorer's figure (:func:`dualarm.views.plots.reaching_phase`), drawn
     once and then redrawn in place: :meth:`update` moves the curves, the two vertical lines
-    and the legend's numbers, :meth:`png` renders it (Agg, 72 dpi).
+    and the legend's numbers and rescales the axes as the figure drawn anew would, and
+    :meth:`png` renders it (Agg, 72 dpi) with its layout recomputed, since the legend's numbers
+    and the tick labels change from run to run. A redraw is the figure drawn anew for that run.
 
     Attributes
     ----------
@@ -297,7 +301,6 @@ class ReachingView:
 
     def __init__(self) -> None:
         self.figure: Figure | None = None
-        self._laid_out = False
 
     def update(self, result: SimResult, bound: ReachingBound, t_reach: float) -> Figure:
         """Show ``result`` against ``bound`` (t_max (26), envelope (28)); returns the figure."""
@@ -331,19 +334,15 @@ class ReachingView:
         texts[3].set_text(f"$t_{{max}}$ = {bound.t_max:.3f} s (26)")
         if len(texts) > 4:
             texts[4].set_text(f"measured reaching {t_reach:.3f} s" if reached else "not reached")
-        self._ax.set_xlim(0.0, float(t[-1]))
         self._ax.relim(visible_only=True)
-        self._ax.autoscale_view(scalex=False)
+        self._ax.autoscale_view()
         variant = variant_label(result.scenario)
         title = "Reaching phase: $\\|s(t)\\|$ against the bound of Theorem 1"
         self._ax.set_title(f"{title}\n{variant}" if variant else title, fontsize=10)
         return self.figure
 
     def png(self) -> bytes:
-        """The figure as PNG. The layout is computed at the first call, then kept."""
+        """The figure as PNG (one Agg render, its layout recomputed)."""
         canvas = self.figure.canvas
         canvas.draw()
-        if not self._laid_out:
-            self.figure.set_layout_engine("none")
-            self._laid_out = True
         return canvas_png(canvas)

@@ -34,7 +34,7 @@ from dualarm.views.explorer_ui import (
     slider_row,
 )
 from dualarm.views.gain_explorer import ExplorerOutput, explorer_update
-from dualarm.views.png_dashboards import ALT, Dashboard
+from dualarm.views.png_dashboards import ALT, Dashboard, ReachingView
 from dualarm.views.reaching_explorer import ReachingOutput, reaching_update
 from dualarm.views.sliders import (
     REACHING_SLIDERS,
@@ -168,7 +168,8 @@ class ReachingStaticGrid(w.VBox):
     links : list of ipywidgets.Link
         Front-end links: R selector -> ``stack``, eps selector -> every inner stack.
     outputs : list of list of ReachingOutput
-        ``outputs[i][j]`` for ``R_scale[i]``, ``eps[j]``.
+        ``outputs[i][j]`` for ``R_scale[i]``, ``eps[j]``, each with its own PNG; their
+        ``figure`` is the grid's one figure, which shows the last run.
     """
 
     def __init__(
@@ -181,11 +182,12 @@ class ReachingStaticGrid(w.VBox):
     ):
         self.outputs: list[list[ReachingOutput]] = []
         done, total = 0, len(R_scale) * len(eps)
+        view = ReachingView()  # one figure, redrawn for each panel as it would be drawn anew
         for r in R_scale:
             row = []
             for e in eps:
                 values = {"R_scale": r, "eps": e, "Delta_scale": Delta_scale}
-                row.append(reaching_update(values, base_scenario))  # a new figure each
+                row.append(reaching_update(values, base_scenario, view=view))
                 done += 1
                 if progress is not None:
                     progress(done, total)

@@ -76,6 +76,26 @@ def test_reaching_view_draws_the_norm_of_s_and_states_t_max():
     assert view.png().startswith(PNG)
 
 
+def test_a_reaching_view_redrawn_in_place_is_the_figure_drawn_anew():
+    """ReachingView rescales and lays out a redraw as reaching_phase draws a new figure: the
+    PNG of a run shown after another (its t_max, its reaching time, its legend's numbers) is
+    pixel for pixel the one of a view that shows it first."""
+    runs = []
+    for eps in (1.0, 100.0):
+        sc = replace(paper_scenario(), initial_error=(0.05, 0.0))
+        sc = replace(sc, gains=replace(sc.gains, eps=eps))
+        run = simulate(sc, 0.4)
+        runs.append((run, reaching_time_bound(sc, "path"), measured_reaching_time(run)))
+    for first, second in (runs, runs[::-1]):
+        view = ReachingView()
+        view.update(*first)
+        view.png()
+        view.update(*second)
+        fresh = ReachingView()
+        fresh.update(*second)
+        assert (_pixels(view.png()) == _pixels(fresh.png())).all()
+
+
 def test_png_helpers_and_alt_texts(runs):
     fig = dashboard(runs[0])
     assert figure_png(fig).startswith(PNG)
