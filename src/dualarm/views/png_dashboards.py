@@ -26,6 +26,7 @@ import numpy as np
 import PIL.Image
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from dualarm.base import validate as _validate
 from dualarm.sim.loop import SimResult
@@ -84,15 +85,27 @@ class Dashboard:
     force (Fig. 4); contact force f_n against f_nd (Fig. 5); switching functions s_i / Delta_i
     with the boundary layer +-1, t_max (26) and the measured reaching time (Fig. 6); the torques
     of both robots (Figs. 7-8). :meth:`update` only moves the artists (``set_data``, axis
-    limits, the title): no new figure and, after the first draw, no new layout, so a redraw
-    costs a fraction of drawing a new figure. :meth:`png` renders it (Agg, 72 dpi).
+    limits, the title): no new figure. :meth:`png` renders it (Agg, 72 dpi).
+
+    Parameters
+    ----------
+    relayout : bool
+        Lay out every render, as a new figure would be (what a precomputed grid does: each
+        panel is then the figure drawn anew for its run). Default False, for the live
+        explorer: after the first render the layout is kept and the legends become pictures
+        of themselves, which halves a redraw (about 0.17 against 0.33 s of CPU here), but the
+        labels stay where the first run's tick labels put them, so a run whose tick labels
+        are much wider (a diverged run's torques) may push its axis label off the figure.
 
     Attributes
     ----------
     figure : matplotlib Figure
     """
 
-    def __init__(self) -> None:
+    def __init__(self, relayout: bool = False) -> None:
+        if not isinstance(relayout, bool):
+            raise TypeError(f"relayout must be True or False, got {relayout!r}")
+        self.relayout = relayout
         with style.context():
             fig = Figure(figsize=(10.0, 9.0), dpi=72, layout="constrained")
             FigureCanvasAgg(fig)
@@ -147,8 +160,12 @@ class Dashboard:
                 ]
                 a.set_ylabel(f"robot {col + 1} τ [N m]")
                 a.set_xlabel("t [s]")
+                # at most six time ticks: a run stopped within milliseconds has labels such as
+                # 0.0015 that would run into each other at the automatic count
+                a.xaxis.set_major_locator(MaxNLocator(nbins=5))
                 a.legend(loc="upper right", fontsize=8, ncols=3, framealpha=1.0)
-            self._title = fig.suptitle("", fontsize=11)
+            # wrapped to the figure's width: a diverged run's message is longer than a line
+            self._title = fig.suptitle("", fontsize=11, wrap=True)
         self._laid_out = False
 
     def update(
@@ -189,14 +206,15 @@ class Dashboard:
         for a in self._ax.flat:
             _autoscale(a)
         outcome = "completed" if result.success else result.message
-        self._title.set_text(f"{title}: {outcome}")
+        self._title.set_text(f"{title}:\n{outcome}")  # two lines for every run (see png)
         return self.figure
 
     def png(self) -> bytes:
-        """The figure as PNG. The layout is computed at the first call, then kept."""
+        """The figure as PNG. The layout is computed at the first call, then kept (unless
+        ``relayout``)."""
         canvas = self.figure.canvas
         canvas.draw()  # one Agg render (savefig would render twice and re-encode slower)
-        if not self._laid_out:
+        if not self._laid_out and not self.relayout:
             self.figure.set_layout_engine("none")
             self._freeze_legends(canvas)
             self._laid_out = True

@@ -98,7 +98,7 @@ class StaticGrid(w.VBox):
         progress: Callable[[int, int], object] | None = None,
     ):
         spec = SLIDERS[key]
-        view = Dashboard()  # one figure, redrawn for each panel
+        view = Dashboard(relayout=True)  # one figure, each panel as it would be drawn anew
         self.outputs: list[ExplorerOutput] = []
         for i, v in enumerate(grid):
             title = f"Precomputed {spec.label} grid, panel {i + 1} of {len(grid)}"

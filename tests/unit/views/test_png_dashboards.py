@@ -46,7 +46,7 @@ def test_dashboard_shows_the_runs_curves_and_redraws_in_place(runs):
     board = Dashboard()
     fig = board.update(paper, 0.2, 0.05, "Gain explorer (the paper's gains)")
     assert len(fig.axes) == 8
-    assert fig.get_suptitle() == "Gain explorer (the paper's gains): completed"
+    assert fig.get_suptitle() == "Gain explorer (the paper's gains):\ncompleted"
     first = board.png()
     e_x = fig.axes[0].get_lines()[0]
     np.testing.assert_allclose(e_x.get_ydata(), paper.e_p[:, 0] * 1e3)
@@ -59,7 +59,7 @@ def test_dashboard_shows_the_runs_curves_and_redraws_in_place(runs):
     assert "K_p = 12 (paper 15)" in fig.get_suptitle()
     second = board.png()
     assert first.startswith(PNG) and second.startswith(PNG) and first != second
-    assert dashboard(paper).get_suptitle() == "Gain explorer: completed"
+    assert dashboard(paper).get_suptitle() == "Gain explorer:\ncompleted"
 
 
 def test_reaching_view_draws_the_norm_of_s_and_states_t_max():
@@ -94,6 +94,28 @@ def test_a_reaching_view_redrawn_in_place_is_the_figure_drawn_anew():
         fresh = ReachingView()
         fresh.update(*second)
         assert (_pixels(view.png()) == _pixels(fresh.png())).all()
+
+
+def test_a_dashboard_that_lays_out_every_render_redraws_the_figure_drawn_anew(runs):
+    """Dashboard(relayout=True), as the precomputed grids use it: a run shown after another
+    whose tick labels and title differ (a run stopped within milliseconds, by a diverging
+    force loop) is the dashboard drawn first for it: the same pixels, but for a few shades of
+    anti-aliasing (constrained layout, started from the last run's, settles within 1e-8 of
+    the figure's size of where it settles from scratch)."""
+    paper = paper_scenario()
+    stopped = simulate(replace(paper, gains=replace(paper.gains, Kf=(0.2,) * 4)), 0.1)
+    assert not stopped.success
+    for first, second in ((runs[0], stopped), (stopped, runs[0])):
+        board = Dashboard(relayout=True)
+        board.update(first, 0.2, 0.05, "A grid")
+        board.png()
+        board.update(second, 0.2, 0.05, "A grid")
+        fresh = Dashboard(relayout=True)
+        fresh.update(second, 0.2, 0.05, "A grid")
+        off = np.abs(_pixels(board.png()) - _pixels(fresh.png()))
+        assert off.max() <= 8, (off.max(), (off > 8).sum())  # of 255
+    with pytest.raises(TypeError, match="relayout"):
+        Dashboard(relayout=1)
 
 
 def test_png_helpers_and_alt_texts(runs):
