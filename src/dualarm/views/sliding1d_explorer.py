@@ -403,10 +403,10 @@ class StaticGrid1D:
             for k in self.axes
         ]
         panel = RunPanel1D(mode)  # one figure, redrawn for each grid point
-        grid = itertools.product(*self.axes.values())
+        points = itertools.product(*self.axes.values())
         self.outputs = [
-            explorer_update_1d(values, mode, base_case, panel=panel)
-            for values in (dict(zip(self.axes, point, strict=True)) for point in grid)
+            explorer_update_1d(dict(zip(self.axes, p, strict=True)), mode, base_case, panel=panel)
+            for p in points
         ]
         self.html = self._html(mode)
 

@@ -12,15 +12,18 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from dualarm.sliding1d import SlidingRun, guaranteed_precision
+from dualarm.sliding1d.model import MODES
 from dualarm.views import style
 from dualarm.views.png_dashboards import canvas_png
 
 __all__ = ["phase_plane", "position_time_plots", "force_time_plots", "run_panel", "RunPanel1D"]
 
-#: The explorers' panel: its modes, and its size and resolution (a PNG in the page).
-PANEL_MODES = ("position", "force")
+#: The explorers' panel: its size and resolution (a PNG in the page).
 PANEL_SIZE = (8.0, 3.2)  # in
 PANEL_DPI = 72
+#: The sliding line s = 0 and the bounds (boundary layer, guaranteed precision) of the figures.
+_SLIDING_LINE = {"color": style.ROLE["desired"], "lw": 1.2}
+_BOUND = {"color": style.ROLE["bound"], "ls": "--", "lw": 1.0}
 
 
 def _figure(nrows: int, ncols: int = 1, width: float = 7.0, height: float = 2.2, **kw):
@@ -41,15 +44,13 @@ def _draw_phase(ax, runs, labels) -> None:
     g = runs[0].case.gains
     e_lo, e_hi = _phase_range(np.concatenate([r.e for r in runs]) * 1e3)
     e_line = np.linspace(e_lo, e_hi, 2)
-    ax.plot(e_line, -g.lam * e_line, color=style.ROLE["desired"], lw=1.2, label=r"$s = 0$")
+    ax.plot(e_line, -g.lam * e_line, **_SLIDING_LINE, label=r"$s = 0$")
     if g.switching == "sat":
         for sign in (1, -1):
             ax.plot(
                 e_line,
                 -g.lam * e_line + sign * g.Delta * 1e3,
-                color=style.ROLE["bound"],
-                ls="--",
-                lw=1.0,
+                **_BOUND,
                 label=r"$s = \pm\Delta$" if sign > 0 else None,
             )
     for k, (r, lab) in enumerate(zip(runs, labels, strict=True)):
@@ -96,15 +97,15 @@ def position_time_plots(run: SlidingRun, t_reach: float | None = None) -> Figure
     if g.switching == "sat":
         prec = guaranteed_precision(g) * 1e3
         for sign in (1, -1):
-            a.axhline(sign * prec, color=style.ROLE["bound"], ls="--", lw=1.0)
-        a.plot([], [], color=style.ROLE["bound"], ls="--", lw=1.0, label=r"$\pm\Delta/\lambda$")
+            a.axhline(sign * prec, **_BOUND)
+        a.plot([], [], **_BOUND, label=r"$\pm\Delta/\lambda$")
     a.set_ylabel(r"$e$ [mm]")
     a.legend(loc="lower right", fontsize=9)
     a = ax[1, 0]
     a.plot(t, run.s, color=style.ROLE["actual"], label="$s$")
     if g.switching == "sat":
         for sign in (1, -1):
-            a.axhline(sign * g.Delta, color=style.ROLE["bound"], ls="--", lw=1.0)
+            a.axhline(sign * g.Delta, **_BOUND)
     if t_reach is not None and np.isfinite(t_reach):
         a.axvline(t_reach, color=style.ROLE["highlight"], lw=1.2, label=r"bound $t_r$")
         a.legend(loc="lower right", fontsize=9)
@@ -166,7 +167,8 @@ class RunPanel1D:
     Parameters
     ----------
     mode : str
-        ``"position"`` (phase plane, e(t)) or ``"force"`` (f(t), s_f(t)).
+        One of ``dualarm.sliding1d.model.MODES``: ``"position"`` (phase plane, e(t)), or a
+        force mode (f(t), s_f(t)).
 
     Attributes
     ----------
@@ -174,8 +176,8 @@ class RunPanel1D:
     """
 
     def __init__(self, mode: str) -> None:
-        if mode not in PANEL_MODES:
-            raise ValueError(f"mode must be one of {PANEL_MODES}, got {mode!r}")
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
         self.mode = mode
         with style.context():
             fig = Figure(figsize=PANEL_SIZE, dpi=PANEL_DPI, layout="constrained")
@@ -183,16 +185,15 @@ class RunPanel1D:
             ax = fig.subplots(1, 2, squeeze=False)
         self.figure = fig
         self._a, self._b = a, b = ax[0, 0], ax[0, 1]
-        bound = {"color": style.ROLE["bound"], "ls": "--", "lw": 1.0}
         if mode == "position":
-            (self._sliding,) = a.plot([], [], color=style.ROLE["desired"], lw=1.2, label="$s = 0$")
-            self._layer = [a.plot([], [], **bound)[0] for _ in (1, -1)]
+            (self._sliding,) = a.plot([], [], **_SLIDING_LINE, label="$s = 0$")
+            self._layer = [a.plot([], [], **_BOUND)[0] for _ in (1, -1)]
             (self._path,) = a.plot([], [], color=style.OKABE_ITO["blue"], lw=1.4)
             (self._start,) = a.plot([], [], "o", color=style.OKABE_ITO["blue"], ms=5)
             a.set_xlabel(r"$e = x - x_d$ [mm]")
             a.set_ylabel(r"$\dot e$ [mm/s]")
             (self._e,) = b.plot([], [], color=style.ROLE["actual"], label="$e$")
-            self._band = [b.axhline(0.0, **bound) for _ in (1, -1)]
+            self._band = [b.axhline(0.0, **_BOUND) for _ in (1, -1)]
             b.set_ylabel("$e$ [mm]")
         else:
             (self._f,) = a.plot([], [], color=style.ROLE["actual"], lw=1.0, label="$f$")
@@ -207,8 +208,8 @@ class RunPanel1D:
         """Show ``run`` (of this panel's mode); returns the figure."""
         if not isinstance(run, SlidingRun):
             raise TypeError(f"run must be a SlidingRun, got {type(run).__name__}")
-        if run.case.task.mode != self.mode:
-            mode = run.case.task.mode
+        mode = run.case.task.mode
+        if (mode == "position") != (self.mode == "position"):  # the force modes share a panel
             raise ValueError(f"run is a {mode} run; this panel shows {self.mode} runs")
         a, b = self._a, self._b
         if self.mode == "position":
