@@ -69,6 +69,15 @@ def test_replay_canvas_plays_offline(page):
         times.append(_play_time(frame))
     steps = [b - a for a, b in zip(times, times[1:], strict=False)]
     assert sum(s > 0 for s in steps) >= 4, times
+    # Closed, the block holds no player (none plays on); opened again, the player is back.
+    players = page.frame_locator("iframe.dualarm-replay").locator("iframe.dualarm-replay-player")
+    summary = page.locator("details.dualarm-replay-box summary")
+    summary.click()
+    players.first.wait_for(state="detached", timeout=10_000)
+    summary.click()
+    players.first.wait_for(state="attached", timeout=10_000)
+    summary.click()
+    players.first.wait_for(state="detached", timeout=10_000)
     assert page.outside == []
 
 

@@ -445,22 +445,42 @@ def recording_html(
 
 
 #: The replay's frame: a small page that carries the player's page (:func:`recording_html`) as
-#: a string and starts it, in a frame of its own, when the frame first comes into the reader's
-#: view (and only then: the player's playback timers run whether it is seen or not).
+#: a string and starts it, in a frame of its own, when the frame comes into the reader's view
+#: (and only then: the player's playback timers run whether it is seen or not). Closing the
+#: block around the frame removes the player, which stops it; opening the block again starts it
+#: anew once the frame is in view. A fresh observer is made at each opening, as one made
+#: before may never have seen the closed frame leave the view.
 _PLAYER_ON_VIEW = """<!doctype html><html><head><meta charset="utf-8"><style>
 html, body {{ margin: 0; height: 100%; }}
 iframe {{ border: 0; width: 100%; height: 100%; display: block; }}
 </style></head><body><script>
 const player = {page};
-new IntersectionObserver((seen, observer) => {{
-  if (!seen.some((e) => e.isIntersecting)) return;
-  observer.disconnect();
-  const frame = document.createElement('iframe');
+let frame = null, watch = null;
+function play() {{
+  if (frame) return;
+  frame = document.createElement('iframe');
   frame.className = 'dualarm-replay-player';
   frame.title = '3D replay player';
   frame.srcdoc = player;
   document.body.append(frame);
-}}).observe(document.documentElement);
+}}
+function playOnView() {{
+  if (watch) watch.disconnect();
+  watch = new IntersectionObserver((seen) => {{
+    if (!seen.some((e) => e.isIntersecting)) return;
+    watch.disconnect();
+    play();
+  }});
+  watch.observe(document.documentElement);
+}}
+function stop() {{
+  if (watch) watch.disconnect();
+  if (frame) frame.remove();
+  frame = null;
+}}
+playOnView();
+const box = window.frameElement && window.frameElement.closest('details');
+if (box) box.addEventListener('toggle', () => (box.open ? playOnView() : stop()));
 </script></body></html>"""
 
 
@@ -470,10 +490,11 @@ def show_recording(result: SimResult, height: int = 460, *, open: bool = False, 
 
     Display it as a cell's last line; the static book keeps it and replays it offline. The
     player plays on timers and draws a WebGL frame at every animation frame, which costs a
-    browser without a GPU about half a core for as long as the page is open. So a small page in
-    the frame starts the player only when the frame first comes into view, and the block is
-    closed until the reader opens it (``open=True`` opens it at once): a page whose replay is
-    never looked at plays nothing.
+    browser without a GPU about half a core or more for as long as it plays. So a small page in
+    the frame starts the player only when the frame comes into view, the block is closed until
+    the reader opens it (``open=True`` opens it at once), and closing it removes the player: a
+    page whose replay is never looked at, or was closed again, plays nothing. Opened again, the
+    replay starts from its beginning.
     """
     _validate.instance(open, "open", bool)
     page = recording_html(result, **kwargs)

@@ -185,18 +185,20 @@ def test_recording_html_is_self_contained(result):
 
 def test_show_recording_is_a_closed_block_that_plays_on_view(result):
     """The replay sits in a closed <details>, named by its summary; its frame carries the
-    player's page as a JavaScript string (no "</" in it, which would end the script) and starts
-    it when the frame comes into view."""
+    player's page as a JavaScript string (no "</" in it, which would end the script), starts
+    it when the frame comes into view and removes it when the block is closed (in the browser:
+    tests/browser/test_simulation.py)."""
     closed = show_recording(result, height=300, fps=10.0).data
     assert closed.startswith('<details class="dualarm-replay-box">')
     assert re.search(r"<summary>3D replay of the run[^<]+</summary><iframe ", closed)
     assert 'height="300"' in closed
     frame = html.unescape(re.search(r'srcdoc="([^"]*)"', closed).group(1))
-    literal = re.search(r"const player = (.*);\nnew IntersectionObserver", frame, re.S).group(1)
+    literal = re.search(r"const player = (.*);\nlet frame", frame, re.S).group(1)
     assert "</" not in literal and "<!--" not in literal
     player = json.loads(literal)
     assert "window.__VISER_EMBED_DATA__" in player and player.startswith("<")
     assert "frame.srcdoc = player" in frame and ".isIntersecting" in frame
+    assert "addEventListener('toggle'" in frame  # closed again, the player is removed
     opened = show_recording(result, fps=10.0, open=True).data
     assert opened.startswith('<details class="dualarm-replay-box" open>')
     with pytest.raises(TypeError, match="open"):
