@@ -5,9 +5,10 @@ The design problem (:func:`check_wall_design`) has a specification (:data:`WALL_
 every true link mass within 30 % of the estimate and the disturbance of
 :func:`dualarm.wall.cases.design_case`,
 with the tip on the wall throughout. The check takes the reader's gains and mass box, tests what
-the theory of the chapter requires (a box that holds the true masses, a force gain inside the
-sampled force loop's limit, boundary layers the sampling allows, a tracking precision the layer
-guarantees) and then simulates the design at the four corners of the specified mass range.
+the theory of the chapter requires (a box that holds the true masses, a reaching term: eps > 0 or
+every R_i > 0, a force gain inside the sampled force loop's limit, boundary layers the sampling
+allows, a tracking precision the layer guarantees) and then simulates the design at the four
+corners of the specified mass range.
 Every failed part is named, with the reason and the numbers.
 
 The other checks confirm a derived number another way than the worked solution does.
@@ -126,6 +127,12 @@ def evaluate_wall_design(gains: WallGains, delta_m) -> DesignReport:
         )
     fl = an.force_loop(case, masses=corners)
     d_f, d_p = an.min_boundary_layers(case, masses=corners)
+    if g.eps == 0.0 and min(g.R) == 0.0:
+        failures.append(
+            f"R = ({g.R[0]:g}, {g.R[1]:g}) with eps = 0: with a zero entry of R and no eps the "
+            "reaching condition gives only dV/dt <= 0, so nothing proves that s reaches the "
+            "boundary layer (t_max is infinite); make eps > 0 or every R_i > 0"
+        )
     if g.switching == "sgn":
         failures.append(
             "switching = 'sgn': the sampled ideal law switches the full gain every sample and "
@@ -242,7 +249,8 @@ def check_wall_design(gains, delta_m) -> CheckResult:
 
 def check_wall_selection(P) -> CheckResult:
     """Exercise: the motion selection matrix P (2, 2) in the world frame for the slanted wall
-    phi = 30 deg of the exercise. Right: P = t t^T with t = [cos phi, sin phi] (1e-3)."""
+    phi = 30 deg of the exercise. Right: P = t t^T with t = [cos phi, sin phi] (to within 5e-3
+    an entry: an answer rounded to two decimals is right)."""
     a = as_vector(P, 4, "a 2 x 2 matrix P")
     if isinstance(a, CheckResult):
         return a
@@ -251,13 +259,13 @@ def check_wall_selection(P) -> CheckResult:
     t = np.array([math.cos(phi), math.sin(phi)])
     n = np.array([math.sin(phi), -math.cos(phi)])
     right = np.outer(t, t)
-    if np.allclose(A, right, atol=1e-3):
+    if np.allclose(A, right, atol=5e-3):
         return CheckResult(True, "P = t t^T: it keeps the component along the wall, and I - P = "
                                  "n n^T keeps the one into it.")  # fmt: skip
-    if np.allclose(A, np.outer(n, n), atol=1e-3):
+    if np.allclose(A, np.outer(n, n), atol=5e-3):
         return CheckResult(False, "That is n n^T = I - P, the force selection: P selects the "
                                   "motion, along the tangent t.")  # fmt: skip
-    if np.allclose(A, np.diag([0.0, 1.0]), atol=1e-3):
+    if np.allclose(A, np.diag([0.0, 1.0]), atol=5e-3):
         return CheckResult(False, "diag(0, 1) is P in the wall frame [n, t]; the question asks for "
                                   "the world frame: W diag(0, 1) W^T.")  # fmt: skip
     return CheckResult(False, "Not P. Write the tangent t of the wall and take the projector "
@@ -289,6 +297,11 @@ def check_wall_force_limit(answer) -> CheckResult:
     if math.isclose(a, 2.0 / H[0, 0], rel_tol=0.01):
         return CheckResult(False, "2 / H_ff leaves out the coupling: S = H_ff - H_fp^2 / H_pp, "
                                   "because the motion row moves too.")  # fmt: skip
+    if math.isclose(a, an.force_loop(case, masses="true").kf_limit, rel_tol=0.01):
+        return CheckResult(False, "That is the chapter's 2 / S_hat, with the controller's "
+                                  "estimate m_hat in S_hat and its worst pose along the path; the "
+                                  "exercise asks for the exact model (m_hat the true masses) at "
+                                  "the start pose.")  # fmt: skip
     return CheckResult(False, f"{a:g} 1/kg is not the limit. Write Gamma = 1 - S K_f.")
 
 

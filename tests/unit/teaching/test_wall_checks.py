@@ -51,9 +51,12 @@ def test_designs_that_meet_the_specification_are_accepted(gains):
         # the library's defaults: sound on paper, but the force loop is too slow
         (WallGains(), BOX, "the force error after 0.5 s reaches"),
         (WallGains(K_f=0.8, R=(200.0, 50.0), switching="sgn"), BOX, "use the boundary layer"),
+        # no reaching term in the motion row: R_p = 0 and eps = 0, although the runs pass
+        (WallGains(K_f=0.8, K_p=20.0, R=(200.0, 0.0), eps=0.0, Delta=(0.05, 0.03)), BOX,
+         "nothing proves that s reaches"),
     ],
     ids=["kf-limit", "kf-layer", "thin-delta-p", "thin-delta-f", "box", "precision", "defaults",
-         "sgn"],
+         "sgn", "no-reaching-term"],
 )  # fmt: skip
 def test_typical_wrong_designs_are_rejected_for_the_part_they_fail(gains, box, part):
     res = wc.check_wall_design(gains, box)
@@ -96,6 +99,8 @@ def test_selection_matrix_check():
     phi = math.radians(30.0)
     t = np.array([math.cos(phi), math.sin(phi)])
     assert_right(wc.check_wall_selection(np.outer(t, t)))
+    assert_right(wc.check_wall_selection([[0.75, 0.43], [0.43, 0.25]]))  # two decimals
+    assert_wrong(wc.check_wall_selection([[0.75, 0.42], [0.42, 0.25]]))
     assert_wrong(wc.check_wall_selection(np.eye(2) - np.outer(t, t)))
     assert "n n^T" in wc.check_wall_selection(np.eye(2) - np.outer(t, t)).message
     assert "wall frame" in wc.check_wall_selection(np.diag([0.0, 1.0])).message
@@ -113,6 +118,10 @@ def test_force_limit_check_against_the_reduced_inertia():
     assert_right(wc.check_wall_force_limit(2 / S))
     assert "dead-beat" in wc.check_wall_force_limit(1 / S).message
     assert "coupling" in wc.check_wall_force_limit(2 / H[0, 0]).message
+    # the chapter's printed 2 / S_hat: the controller's estimate, the worst pose of the path
+    estimate = an.force_loop(case, masses="true").kf_limit
+    assert not math.isclose(estimate, 2 / S, rel_tol=0.01)
+    assert "estimate m_hat" in wc.check_wall_force_limit(estimate).message
     assert_wrong(wc.check_wall_force_limit(0.3))
     assert_unanswered(wc.check_wall_force_limit(None))
 

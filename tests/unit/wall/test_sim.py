@@ -142,6 +142,6 @@ def test_the_hybrid_force_loop_gives_way_where_jury_says():
     case = replace(WallCase(), controller="hybrid")
     limit = 1.0 - case.Ts * case.hybrid.K_fi / 2.0
     assert limit == pytest.approx(0.95)
-    ok = simulate_wall(replace(case, hybrid=replace(case.hybrid, K_fp=0.93)), 1.0)
-    bad = simulate_wall(replace(case, hybrid=replace(case.hybrid, K_fp=0.97)), 1.0)
+    ok = simulate_wall(replace(case, hybrid=replace(case.hybrid, K_fp=0.94)), 1.0)
+    bad = simulate_wall(replace(case, hybrid=replace(case.hybrid, K_fp=0.96)), 1.0)
     assert ok.success and not bad.success
