@@ -56,8 +56,6 @@ ALLOWED = {
     "the comparison with the simulation is a question it asks, not a claim",
     "W (<= 0 as proven)": "the tools chapter checks on random draws an inequality it has proven "
     "for every state; the draws test the derivation, they are not its evidence",
-    "What the law guarantees sampled is therefore what": "the quasi-sliding band of the "
-    "discrete-time chapter is a theorem about the sampled law, proven there",
     'what the "guaranteed precision" of the paper': "quotes the paper's phrase in order to "
     "examine it; the same sentence says that nothing proves the box",
 }

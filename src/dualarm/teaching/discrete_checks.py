@@ -192,7 +192,7 @@ def check_sgn_force_cycle(amplitude, kf_limit) -> CheckResult:
     return CheckResult(
         True,
         f"A = {right_A:.4g} N for every h, and it grows without bound as K_f -> "
-        f"2 / (m_hat + delta_m) = {right_K:.4g} 1/kg, below the 2 / m_hat of the sat law.",
+        f"2 / (m_hat + delta_m) = {right_K:.4g} 1/kg, below the 2 / m_hat of the linear map.",
     )
 
 
@@ -241,14 +241,23 @@ def check_sampled_force_design(Ts, k) -> CheckResult:
     run, margin = design_runs(T, kk)
     if not run.success:
         return CheckResult(False, f"The loop diverges with k = {kk:.4g}: {run.message}.")
+    k_map = sampled_kf_limit(start_state(sc))
     if not margin.success:
-        hint = (
-            "0.8 x the limit of Gamma alone ignores the integrator, whose term h G_f lowers "
-            "the limit as h grows (sampled_kf_limit)"
-            if _close(kk, 0.8 * gamma_only, 0.02)
-            else "the map (M) leaves out the motion rows; at long h check the limit in the "
-            "loop itself (observed_kf_limit)"
-        )
+        if _close(kk, 0.8 * gamma_only, 0.02):
+            hint = (
+                "0.8 x the limit of Gamma alone ignores the integrator, whose term h G_f lowers "
+                "the limit as h grows (sampled_kf_limit)"
+            )
+        elif GAIN_MARGIN * kk >= k_map:
+            hint = (
+                f"{GAIN_MARGIN:g} k is beyond the limit of the map (M) itself, {k_map:.4g} "
+                "1/kg at this h (sampled_kf_limit): keep k below it divided by the margin"
+            )
+        else:
+            hint = (
+                "the map (M) leaves out the motion rows; at long h check the limit in the "
+                "loop itself (observed_kf_limit)"
+            )
         return CheckResult(
             False,
             f"No gain margin: with {GAIN_MARGIN:g} k = {GAIN_MARGIN * kk:.4g} the loop "
@@ -263,7 +272,6 @@ def check_sampled_force_design(Ts, k) -> CheckResult:
             f"max |{names[worst]} error| after 1 s = {err[worst]:.3g} > {FORCE_BAND:g}: "
             "the band scales like 1 / K_f (e_f = s_f' / K_f); a larger k, within the margin.",
         )
-    k_map = sampled_kf_limit(start_state(sc))
     return CheckResult(
         True,
         f"h = {T * 1e3:g} ms, k_f = {kk:.4g}: max |e_f| after 1 s = {err.max():.3g} <= "

@@ -81,6 +81,7 @@ def test_sampled_force_design_accepts_designs_that_meet_the_spec():
         (2e-3, 0.8 * 0.0543, "Gamma alone"),  # 0.8 x the limit of Gamma: no margin
         (1e-3, 0.03, "budget"),  # too fast a controller
         (4e-3, 0.028, "motion rows"),  # (M) allows it, the loop does not
+        (2e-3, 0.037, "limit of the map (M) itself"),  # 1.25 k = 0.046 > (M)'s 0.0435
         (2e-3, -0.01, "> 0"),
         (2.0, 0.03, "seconds"),
     ],
