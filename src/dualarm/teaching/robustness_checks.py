@@ -26,21 +26,24 @@ __all__ = [
 
 def check_monte_carlo_margin(answer, mc) -> CheckResult:
     """The margin 1 - max ratio of a Monte Carlo (the fraction of the box
-    precision that the worst plant leaves unused). Tolerance 1e-3 absolute."""
+    precision that the worst plant leaves unused), as a fraction. Tolerance 5e-3 absolute (a
+    margin rounded to two decimals is right)."""
     m = as_float(answer, "a number between 0 and 1")
     if isinstance(m, CheckResult):
         return m
     expected = 1.0 - mc.worst_ratio
-    if isclose(m, expected, abs_tol=1e-3):
+    if isclose(m, expected, abs_tol=5e-3):
         return CheckResult(
             True,
             f"margin {expected:.3f}: the worst plant uses "
             f"{mc.worst_ratio:.1%} of the box precision.",
         )
-    if isclose(m, mc.worst_ratio, abs_tol=1e-3):
+    if isclose(m, mc.worst_ratio, abs_tol=5e-3):
         return CheckResult(
             False, "That is the used fraction (the worst ratio); the margin is what is left of 1."
         )
+    if isclose(m / 100.0, expected, abs_tol=5e-3):
+        return CheckResult(False, f"Give the margin as a fraction of 1, not in per cent: {m:g} %.")
     return CheckResult(False, f"{m:.4g} is not it: use mc.worst_ratio.")
 
 
@@ -73,7 +76,12 @@ def check_tool_uncertainty(delta_beta_arm) -> CheckResult:
         arm_with_third_link_mass(ArmParams().links[2].m + TOOL_MASS_MAX).beta
     ) - np.asarray(ArmParams().beta)
     if np.allclose(a, np.asarray(unc.delta_beta_arm), rtol=1e-3):
-        return CheckResult(False, "That is the paper's box: it already has no margin left.")
+        short = [f"delta_beta_i{k + 1}" for k in np.flatnonzero(a < expected * (1 - 1e-3))]
+        return CheckResult(
+            False,
+            f"That is the paper's box, made for the arm without a tool: {', '.join(short)} "
+            "too small once the tool's mass is added.",
+        )
     if np.allclose(a, tool, rtol=1e-3):
         return CheckResult(
             False,
@@ -130,6 +138,13 @@ def check_runs_for_rate(answer, rate: float = 0.01, confidence: float = 0.95) ->
         )
     if int(n) == right - 1:
         return CheckResult(False, "One short: n must exceed ln(alpha) / ln(1 - rate), round up.")
+    if int(n) > right:
+        three = " (3 / rate, the rule of three's approximation)" if isclose(n, 3.0 / rate) else ""
+        return CheckResult(
+            False,
+            f"{n:g} draws{three} are enough, but not the fewest: the question asks for the "
+            "smallest n with (1 - rate)^n < 1 - confidence.",
+        )
     if isclose(n, 1.0 / rate, rel_tol=1e-9):
         return CheckResult(
             False, "1 / rate draws give confidence 1 - (1 - rate)^n, about 63 %, not 95 %."

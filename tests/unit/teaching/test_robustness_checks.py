@@ -16,6 +16,9 @@ def test_monte_carlo_margin():
     assert rb.check_monte_carlo_margin(0.517, mc)
     assert not rb.check_monte_carlo_margin(0.483, mc)
     assert not rb.check_monte_carlo_margin(1.2, mc)
+    assert rb.check_monte_carlo_margin(0.52, mc)  # two decimals
+    assert "per cent" in rb.check_monte_carlo_margin(51.7, mc).message
+    assert "used fraction" in rb.check_monte_carlo_margin(0.48, mc).message
 
 
 def test_tool_uncertainty_by_hand():
@@ -28,7 +31,13 @@ def test_tool_uncertainty_by_hand():
 def test_check_tool_uncertainty():
     right = rb.tool_uncertainty()
     assert_right(rb.check_tool_uncertainty(right))
-    assert_wrong(rb.check_tool_uncertainty(Uncertainty().delta_beta_arm))
+    paper = rb.check_tool_uncertainty(Uncertainty().delta_beta_arm)
+    assert_wrong(paper)
+    # the entries of the paper's box that the tool's mass makes too small, and only those
+    short = np.asarray(Uncertainty().delta_beta_arm) < right * (1 - 1e-3)
+    assert short.any() and not short.all()
+    for k in range(6):
+        assert (f"delta_beta_i{k + 1}" in paper.message) == short[k], paper.message
     assert_wrong(rb.check_tool_uncertainty(2 * np.array([2.01, 1.01, 0.01, 1, 1, 0.1])))
     assert_wrong(rb.check_tool_uncertainty(np.asarray(Uncertainty().delta_beta_arm) + right - 9.0))
     too_wide = np.asarray(Uncertainty().delta_beta_arm) * 1.5
@@ -43,6 +52,8 @@ def test_runs_for_rate():
     assert_right(rb.check_runs_for_rate(299))
     assert_wrong(rb.check_runs_for_rate(298))
     assert_wrong(rb.check_runs_for_rate(100))
+    assert "rule of three" in rb.check_runs_for_rate(300).message  # enough, not the fewest
+    assert "not the fewest" in rb.check_runs_for_rate(1000).message
     assert_wrong(rb.check_runs_for_rate(95))
     assert_wrong(rb.check_runs_for_rate(299.5))
     assert_right(rb.check_runs_for_rate(59, rate=0.05))  # 0.95^59 = 0.0485
