@@ -299,7 +299,9 @@ class FilippovSliding:
     ----------
     exists : bool
         True when a convex combination of the vertex velocities is tangent to every surface
-        with the combined input strictly inside the box: a sliding motion.
+        with the combined input strictly inside the box: a tangent Filippov velocity. It is a
+        sliding motion when the surfaces attract, which depends on which of lo_i, hi_i acts on
+        which side of s_i = 0; this function is not told that, and does not check it.
     u_bar : ndarray (m,)
         The input of that combination (NaN where none is tangent).
     u_eq : ndarray (m,)

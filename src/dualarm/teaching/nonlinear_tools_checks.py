@@ -86,19 +86,20 @@ def check_lyapunov_settling_time(answer) -> CheckResult:
     if _close(a, right):
         return CheckResult(
             True,
-            f"a = 2R/m_max, c = eps sqrt(2/m_max), V0 = m_max s(0)^2/2 give T = {right:.3f} s.",
+            f"c3 = 2R/m_max, c4 = eps sqrt(2/m_max), V0 = m_max s(0)^2/2 give t_max = "
+            f"{right:.3f} s.",
         )
     return _hint(
         a,
         {
-            "That is 2 sqrt(V0)/c, the bound without the linear term: with R > 0 the term "
-            "-a V shortens it.": s0 / 1.0,
+            "That is 2 sqrt(V0)/c4, the bound without the linear term: with R > 0 the term "
+            "-c3 V shortens it.": s0 / 1.0,
             "Use the largest mass of the box, m_max = m_hat + delta_m = 1.3 kg: the bound must "
             "hold for every mass the law is robust to.": (1.0 / R) * math.log1p(R * s0 / 1.0),
-            "The factor is 2/a with a = 2R/m_max, i.e. m_max/R, not 2 m_max/R.": 2.0
+            "The factor is 2/c3 with c3 = 2R/m_max, i.e. m_max/R, not 2 m_max/R.": 2.0
             * (m_max / R)
             * math.log1p(R * s0 / m_max),
-            "With a = 2R/m_max the bound is (2/a) ln(...), not (1/a) ln(...).": 0.5
+            "With c3 = 2R/m_max the bound is (2/c3) ln(...), not (1/c3) ln(...).": 0.5
             * (m_max / R)
             * math.log1p(R * s0 / m_max),
         },
