@@ -16,6 +16,7 @@ import numpy as np
 
 from dualarm.sim.loop import SimResult
 from dualarm.sim.scenario import paper_scenario
+from dualarm.studies.apriori import apriori_reaching_time_bound, box_inertia_bounds
 from dualarm.studies.bounds import reaching_time, reaching_time_bound, ultimate_bound
 from dualarm.studies.reaching_phase import level_time_bound, lyapunov_along
 from dualarm.teaching.exercises import CheckResult, as_float, misconception, no_answer
@@ -94,7 +95,7 @@ def check_per_row_t_max(answer) -> CheckResult:
     why = misconception(t, right, wrongs, rel_tol=1e-2)
     if why is not None:
         return CheckResult(False, why)
-    if isclose(t, right, rel_tol=1e-2):
+    if isclose(t, right, rel_tol=1.5e-2):  # 1.0 (two figures) is right
         return CheckResult(
             True,
             f"t_max = {right:.4f} s with lambda_min((R + R^T)/2) = {lam_sym:.0f} and min eps_i = "
@@ -109,7 +110,8 @@ def check_per_row_t_max(answer) -> CheckResult:
 
 def check_t_max_for_k_hi(answer, k_hi) -> CheckResult:
     """t_max (s) of (26) for the 5 cm start with k_r'' = ``k_hi`` in c3 and c4, V0 and the gains
-    unchanged (the path's V0 with the true beta). Tolerance 1 % relative."""
+    unchanged (the path's V0 with the true beta). Tolerance 0.5 % relative (an answer with V0
+    at its worst over the box is about 1 % larger, and is told so)."""
     t = as_float(answer, "a number: t_max in s")
     if isinstance(t, CheckResult):
         return t
@@ -130,11 +132,17 @@ def check_t_max_for_k_hi(answer, k_hi) -> CheckResult:
             "t_max is not proportional to k_r'': k_r'' also sits inside the logarithm, through "
             "c3 / c4 = (lambda sqrt 2 / eps) / sqrt(k_r'').",
         )
-    if isclose(t, right, rel_tol=1e-2):
+    if isclose(t, right, rel_tol=5e-3):
         return CheckResult(
             True,
             f"t_max = {right:.4f} s against {rb.t_max:.4f} s: a larger k_r'' is still a valid "
             "bound (t_max grows with it), but a worse one.",
+        )
+    V0_box = apriori_reaching_time_bound(sc, box_inertia_bounds(sc)).V0
+    if isclose(t, float(reaching_time(2.0 * lam / k, sc.gains.eps * sqrt(2.0 / k), V0_box)),
+               rel_tol=5e-3):  # fmt: skip
+        return CheckResult(
+            False, "That takes V0 at its worst over the box too; keep the path's V0 (true beta)."
         )
     return CheckResult(
         False, f"{t:.4g} s is not it: c3 = 2 lambda_min(R) / k_hi, c4 = eps sqrt(2 / k_hi)."
@@ -171,6 +179,11 @@ def check_level_time(answer, run, factor: float = 3.0) -> CheckResult:
             reaching_time_bound(run.scenario).t_max,
             "That is t_max of (26), the sgn law's bound; "
             "the question asks for the boundary-layer law's level bound.",
+        ),
+        (
+            level_time_bound(V0, V_lim, reaching_time_bound(run.scenario).c3, target),
+            "That c3 is reaching_time_bound's, whose k_r'' is the path's; the certificate's c3 "
+            "(ultimate_bound(run).c3) takes k_r'' from the run's own configurations, as rho.",
         ),
     )
     why = misconception(t, right, wrongs, rel_tol=1e-2)

@@ -282,7 +282,7 @@ def reaching_phase(
             label=f"measured reaching {t_reach:.3f} s",
         )
     a.set_xlabel("t [s]")
-    a.set_ylabel(r"$\|s\|$ [m/s]")
+    a.set_ylabel(r"$\|s\|$ [SI, mixed units]")  # rows in m/s, rad/s and N-based units
     a.legend(loc="upper right", fontsize=9)
     return _finish(fig, result, "Reaching phase: $\\|s(t)\\|$ against the bound of Theorem 1", ax)
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from dualarm import paper_scenario, reaching_time_bound, simulate
+from dualarm.studies.apriori import apriori_reaching_time_bound, box_inertia_bounds
 from dualarm.studies.bounds import ultimate_bound
 from dualarm.studies.reaching_phase import lyapunov_along
 from dualarm.teaching import theorem1_checks as tc
@@ -36,6 +37,7 @@ def test_per_row_by_hand(rb):
     assert_wrong(tc.check_per_row_t_max(_t_max(700.0, 3.0, rb.k_hi, rb.V0)))  # mean eps
     assert_wrong(tc.check_per_row_t_max(_t_max(700.0, 1.0, rb.k_hi, rb.V0)))  # the paper's eps
     assert_wrong(tc.check_per_row_t_max(rb.t_max))
+    assert_right(tc.check_per_row_t_max(float(f"{right:.2g}")))  # two figures
     assert_unanswered(tc.check_per_row_t_max(None))
 
 
@@ -49,6 +51,11 @@ def test_t_max_grows_with_k_hi(rb):
     assert_wrong(tc.check_t_max_for_k_hi(rb.t_max, k_box))
     assert_wrong(tc.check_t_max_for_k_hi(rb.t_max * k_box / rb.k_hi, k_box))
     assert_wrong(tc.check_t_max_for_k_hi(2 * right, k_box))
+    # V0 at its worst over the box as well: about 1 % more, and named
+    V0_box = apriori_reaching_time_bound(SC, box_inertia_bounds(SC)).V0
+    box_answer = tc.check_t_max_for_k_hi(_t_max(1000.0, 1.0, k_box, V0_box), k_box)
+    assert_wrong(box_answer)
+    assert "worst over the box" in box_answer.message
     assert_unanswered(tc.check_t_max_for_k_hi(None, k_box))
 
 
@@ -67,6 +74,10 @@ def test_level_time(run):
     assert_wrong(tc.check_level_time(log(V0 / (3 * V_lim)) / c3, run))  # V_lim left out
     assert_wrong(tc.check_level_time(2 * right, run))  # the sqrt(V) factor 2 / c3
     assert_wrong(tc.check_level_time(reaching_time_bound(SC).t_max, run))
+    path_c3 = reaching_time_bound(SC).c3  # the path's k_r'', not the run's
+    assert not np.isclose(path_c3, c3, rtol=1e-2)
+    path = tc.check_level_time(log((V0 - V_lim) / (2 * V_lim)) / path_c3, run)
+    assert "ultimate_bound(run).c3" in path.message
     assert_wrong(tc.check_level_time(right, "run"))
     assert_unanswered(tc.check_level_time(None, run))
 
