@@ -35,9 +35,10 @@ def check_box_precision(precision_mm, kp_for_1mm) -> CheckResult:
     gains = Gains()
     expected_p = gains.precision_band[0] * 1e3
     expected_k = gains.Delta_vector[4] / 1e-3
-    if isclose(p, expected_p / 1e3, rel_tol=1e-2):
+    # 2 %: the chapter's own 3.3 mm (two figures) is right
+    if isclose(p, expected_p / 1e3, rel_tol=2e-2):
         return CheckResult(False, "That is in metres: the question asks for millimetres.")
-    if not isclose(p, expected_p, rel_tol=1e-2):
+    if not isclose(p, expected_p, rel_tol=2e-2):
         return CheckResult(
             False, f"{p:.4g} mm is not Delta_x / K_p,x (Delta_x = 0.05, K_p,x = 15 1/s)."
         )
@@ -116,12 +117,14 @@ def check_precision_design(Delta_x, Kp_x) -> CheckResult:
     e = run.summary(t_after=1.0).e_x
     if e > PRECISION_SPEC:
         return CheckResult(
-            False, f"Box precision {precision * 1e3:.2f} mm, but the run reaches {e * 1e3:.2f} mm."
+            False,
+            f"Box precision {precision * 1e3:.2f} mm, but the run reaches {e * 1e3:.2f} mm "
+            "between 1 and 1.5 s.",
         )
     return CheckResult(
         True,
         f"Box precision {precision * 1e3:.2f} mm (observed to hold, not proven); the "
-        f"simulated max |e_x| after 1 s is "
+        f"simulated max |e_x| between 1 and 1.5 s is "
         f"{e * 1e3:.2f} mm.",
     )
 

@@ -207,12 +207,13 @@ BALL_CONSTANTS = (13.3, 1000.0, 1.3, 135.0)
 
 
 def check_ball(rho_row, radius) -> CheckResult:
-    """The largest per-row term rho_i = max over |s_i| <= Delta_i of |s_i| dT_i - (dT_i + eps)
-    s_i^2 / Delta_i for :data:`BALL_ROW`, and the ultimate radius sqrt((k_r''/k_r') rho /
-    lambda_min(R)) for :data:`BALL_CONSTANTS`. Tolerance 1e-3 relative."""
+    """The largest per-row term gamma_Delta,i = max over |s_i| <= Delta_i of |s_i| dT_i -
+    (dT_i + eps) s_i^2 / Delta_i for :data:`BALL_ROW`, and the ultimate radius
+    sqrt((k_r''/k_r') gamma_Delta / lambda_min(R)) for :data:`BALL_CONSTANTS`. Tolerance 1 %
+    relative (the data are given to three figures). ``rho_row`` is gamma_Delta,i."""
     if rho_row is None or radius is None:
-        return no_answer("two numbers: the row's rho_i and the radius of the ball")
-    a = as_float(rho_row, "a number: rho_i")
+        return no_answer("two numbers: the row's gamma_Delta,i and the radius of the ball")
+    a = as_float(rho_row, "a number: gamma_Delta,i")
     if isinstance(a, CheckResult):
         return a
     b = as_float(radius, "a number: the radius of the ball")
@@ -222,26 +223,26 @@ def check_ball(rho_row, radius) -> CheckResult:
     rho, lam, k_lo, k_hi = BALL_CONSTANTS
     right_row = Delta * dT**2 / (4.0 * (dT + eps))
     right_radius = sqrt(k_hi / k_lo * rho / lam)
-    if not isclose(a, right_row, rel_tol=1e-3):
-        if isclose(a, Delta * dT / 4.0, rel_tol=1e-3):
+    if not isclose(a, right_row, rel_tol=1e-2):
+        if isclose(a, Delta * dT / 4.0, rel_tol=1e-2):
             why = (
                 "Delta dT / 4 drops eps from the quadratic term: the maximum is at |s_i| = "
                 "Delta dT / (2 (dT + eps)), not at Delta / 2."
             )
-        elif isclose(a, Delta * dT**2 / (4.0 * eps), rel_tol=1e-3):
+        elif isclose(a, Delta * dT**2 / (4.0 * eps), rel_tol=1e-2):
             why = "The quadratic term is (dT + eps) s_i^2 / Delta: both gains shrink in the layer."
-        elif isclose(a, Delta * dT, rel_tol=1e-3):
+        elif isclose(a, Delta * dT, rel_tol=1e-2):
             why = "|s_i| dT at the edge of the layer leaves out the negative term."
         else:
             why = f"{a:.4g} is not it: maximise the parabola |s| dT - (dT + eps) s^2 / Delta."
         return CheckResult(False, why)
-    if not isclose(b, right_radius, rel_tol=1e-3):
-        if isclose(b, sqrt(rho / lam), rel_tol=1e-3):
+    if not isclose(b, right_radius, rel_tol=1e-2):
+        if isclose(b, sqrt(rho / lam), rel_tol=1e-2):
             why = (
                 "sqrt(rho / lambda_min(R)) is where V stops decreasing; passing through V to "
                 "||s|| costs the factor sqrt(k_r'' / k_r') of (29)."
             )
-        elif isclose(b, sqrt(k_lo / k_hi * rho / lam), rel_tol=1e-3):
+        elif isclose(b, sqrt(k_lo / k_hi * rho / lam), rel_tol=1e-2):
             why = (
                 "The factor is k_r'' / k_r' (from V <= k_r'' ||s||^2 / 2 back to ||s||), not "
                 "its inverse."
@@ -251,6 +252,6 @@ def check_ball(rho_row, radius) -> CheckResult:
         return CheckResult(False, why)
     return CheckResult(
         True,
-        f"rho_i = Delta dT^2 / (4 (dT + eps)) = {right_row:.4f}, attained at |s_i| = "
+        f"gamma_Delta,i = Delta dT^2 / (4 (dT + eps)) = {right_row:.4f}, attained at |s_i| = "
         f"{Delta * dT / (2 * (dT + eps)):.4f}; radius = {right_radius:.4f}.",
     )

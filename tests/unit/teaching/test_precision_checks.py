@@ -16,6 +16,8 @@ def test_box_precision():
     assert not pr.check_box_precision(0.05 / 15, 50.0)  # metres
     assert not pr.check_box_precision(0.03 / 15 * 1e3, 50.0)  # Delta_theta
     assert not pr.check_box_precision(3.333, 30.0)
+    assert pr.check_box_precision(3.3, 50.0)  # the chapter's two figures
+    assert not pr.check_box_precision(3.6, 50.0)
 
 
 def test_settling_time():

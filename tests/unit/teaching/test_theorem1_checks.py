@@ -94,4 +94,5 @@ def test_ball_by_hand():
     assert_wrong(tc.check_ball(0.05 * 50, radius))
     assert_wrong(tc.check_ball(rho_i, sqrt(13.3 / 1000)))  # no k ratio
     assert_wrong(tc.check_ball(rho_i, sqrt(1.3 / 135 * 13.3 / 1000)))  # ratio inverted
+    assert_right(tc.check_ball(0.52, 1.18))  # to the three figures of the data
     assert_unanswered(tc.check_ball(None, None))
