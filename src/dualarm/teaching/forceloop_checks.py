@@ -120,16 +120,18 @@ def check_force_gain_for_sampling(k_predicted, k_chosen, Ts: float = 2e-3) -> Ch
     if kc < 0.6 * limit:
         return CheckResult(
             False,
-            f"k = {kc:.4g} converges but uses only {kc / limit:.0%} of the predicted limit: "
-            "the exercise asks for the largest k you can confirm (at least 60 %).",
+            f"k = {kc:.4g} uses only {kc / limit:.0%} of the predicted limit: the exercise "
+            "asks for a k of at least 60 % of it that the simulation confirms.",
         )
     run = _run_with_kf(kc, Ts, 2.0)
     if not run.success:
         return CheckResult(
             False,
             f"With k = {kc:.4g} ({kc / limit:.0%} of the prediction) the simulated loop "
-            f"diverges at Ts = {Ts * 1e3:g} ms ({run.message}): the linear map leaves out "
-            "T_d's dependence on f and the motion the force pulls along; keep a margin.",
+            f"diverges at Ts = {Ts * 1e3:g} ms ({run.message}): the linear map leaves out the "
+            "integrator in s_f over the held sample, whose h G_f term lowers the limit as T_s "
+            "grows (chapter 10), T_d's dependence on f and the motion the force pulls along; "
+            "keep a margin.",
         )
     return CheckResult(
         True,
@@ -154,8 +156,8 @@ def fastest_force_gain(scenario=None) -> tuple[float, float]:
 
 
 def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
-    """The k of K_f = k I for the fastest force loop at the start pose (tolerance 0.5 %) and its
-    per-sample contraction rho (tolerance 1e-3)."""
+    """The k of K_f = k I for the fastest force loop at the start pose (tolerance 1 %: two
+    figures are right) and its per-sample contraction rho (tolerance 3e-3: two decimals)."""
     if k_star is None or rho_star is None:
         return no_answer("two numbers: k* (1/kg) and the contraction rho*")
     k = as_float(k_star, "a number: k* (1/kg)")
@@ -168,7 +170,7 @@ def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
     sc, q = start_pose()
     lam = np.sort(np.linalg.eigvals(force_loop(sc, q).S_hat).real)
     e_k, e_r = fastest_force_gain()
-    if not isclose(k, e_k, rel_tol=5e-3):
+    if not isclose(k, e_k, rel_tol=1e-2):
         wrongs = (
             (
                 1.0 / lam[-1],
@@ -186,7 +188,7 @@ def check_fastest_force_gain(k_star, rho_star) -> CheckResult:
         if why is not None:
             return CheckResult(False, f"{why}. Balance |1 - k lambda_min| = |1 - k lambda_max|.")
         return CheckResult(False, f"k = {k:.4g} is not the minimiser of max_j |1 - k lambda_j|.")
-    if not isclose(r, e_r, abs_tol=1e-3):
+    if not isclose(r, e_r, abs_tol=3e-3):
         return CheckResult(False, f"k* is right; rho* = {r:.4g} is not max_j |1 - k* lambda_j|.")
     return CheckResult(
         True,

@@ -66,6 +66,8 @@ def test_check_fastest_force_gain(start_eigs):
     assert_wrong(fl.check_fastest_force_gain(2.0 / hi, 1.0))
     assert_wrong(fl.check_fastest_force_gain(1.0 / lo, 0.0))
     assert_wrong(fl.check_fastest_force_gain(2.0 / (lo + hi), 0.5))
+    k, rho = 2.0 / (lo + hi), (hi - lo) / (hi + lo)
+    assert_right(fl.check_fastest_force_gain(float(f"{k:.2g}"), round(rho, 2)))  # as rounded
     assert_unanswered(fl.check_fastest_force_gain(None, None))
 
 
