@@ -160,10 +160,15 @@ def check_sliding1d_precision_design(answer) -> CheckResult:
     case = free_motion_case()
     d_min = min_boundary_layer(case)
     if Delta < 2 * d_min:
+        instead = (
+            "Use a larger lambda instead."
+            if lam < LAM_MAX
+            else f"lambda is already at its limit {LAM_MAX:g} 1/s: keep Delta above it."
+        )
         return CheckResult(
             False,
-            f"Delta = {Delta:g} m/s is thinner than twice the sampling limit "
-            f"{d_min:.3g} m/s: the sampled input would chatter. Use a larger lambda instead.",
+            f"Delta = {Delta:g} m/s is thinner than twice the sampling limit, 2 x {d_min:.3g} = "
+            f"{2 * d_min:.3g} m/s: the sampled input would chatter. {instead}",
         )
     gains = replace(case.gains, lam=lam, Delta=Delta)
     bound = guaranteed_precision(gains)
@@ -174,7 +179,7 @@ def check_sliding1d_precision_design(answer) -> CheckResult:
             return CheckResult(
                 False,
                 f"The run happens to stay within 2 mm (max |e| = {e_max * 1e3:.3g} mm), "
-                f"but Delta / lambda = {bound * 1e3:.3g} mm guarantees nothing below that: "
+                f"but Delta / lambda = {bound * 1e3:.4g} mm guarantees nothing below that: "
                 "another disturbance in the bounds could use the whole layer.",
             )
         return CheckResult(
@@ -227,7 +232,8 @@ def check_sliding1d_force_design(answer) -> CheckResult:
     if err > tol:
         slow = k < 1.0 / case.knowledge.m_hat
         why = (
-            "the force error decays too slowly: Gamma = 1 - m_hat K_f is close to 1"
+            "a small K_f rejects the changing disturbance slowly: the error it leaves is about "
+            "max |d'| / (G K_f), through the layer's integral, so raise K_f"
             if slow
             else "the loop rings: the map's slowest mode is close to the unit circle"
         )

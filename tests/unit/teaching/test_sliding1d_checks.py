@@ -79,6 +79,9 @@ def test_precision_design_accepts_designs_that_meet_the_spec(lam, Delta):
         ((10.0, 0.05), "guarantees nothing"),  # the run is within 2 mm, the bound is 5 mm
         ((40.0, 0.08), "exceeds"),  # lambda beyond the limit
         ((20.0, 0.002), "chatter"),  # below twice the sampling limit
+        ((20.0, 0.002), "already at its limit"),  # and lambda cannot grow
+        ((15.0, 0.002), "larger lambda"),
+        ((20.0, 0.0401), "2.005 mm"),  # four figures: not the spec's 2 mm
         ((5.0, 0.05), "> 2 mm"),
         ((0.0, 0.05), "> 0"),
     ],
