@@ -13,7 +13,7 @@ __all__ = ["quasi_sliding_plot"]
 
 
 def quasi_sliding_plot(runs, bands, titles, t_from: float = 0.0, samples: int = 40) -> Figure:
-    """s_k of each run at its sampling instants, one panel per run, with the predicted band.
+    """s_n of each run at its sampling instants, one panel per run, with the predicted band.
 
     Parameters
     ----------
@@ -41,12 +41,12 @@ def quasi_sliding_plot(runs, bands, titles, t_from: float = 0.0, samples: int = 
         k0 = int(np.searchsorted(run.t, t_from))
         t, s = run.t[k0 : k0 + samples] * 1e3, run.s[k0 : k0 + samples] * 1e3
         ax.plot(t, s, "-", color=style.ROLE["actual"], lw=0.8, alpha=0.6)
-        ax.plot(t, s, "o", color=style.ROLE["actual"], ms=3.5, label=r"$s_k$")
+        ax.plot(t, s, "o", color=style.ROLE["actual"], ms=3.5, label=r"$s_n$")
         for edge, lab in ((hi, "predicted"), (lo, None)):
             ax.axhline(edge * 1e3, color=style.ROLE["bound"], ls="--", lw=1.1, label=lab)
         ax.axhline(0.0, color=style.ROLE["desired"], lw=0.8)
-        ax.set_ylabel(r"$s_k$ [mm/s]")
+        ax.set_ylabel(r"$s_n$ [mm/s]")
         ax.set_title(title, fontsize=10)
         ax.legend(loc="upper right", fontsize=8, ncol=2)
-    axes[-1].set_xlabel(r"$t_k$ [ms]")
+    axes[-1].set_xlabel(r"$t_n$ [ms]")
     return fig
