@@ -360,25 +360,23 @@ def check_delayed_retune(answer) -> CheckResult:
 def check_slow_mode_decay(samples) -> CheckResult:
     """The number of samples after which the slowest mode of the undelayed force loop at the
     start pose, contracting by rho = force_loop(...).contraction per sample, has decayed to 1 % of
-    its start: the smallest integer n with rho^n <= 0.01 (tolerance: n or n - 1, since the exact
-    crossing ln 0.01 / ln rho is rarely an integer)."""
+    its start: ln 0.01 / ln rho (tolerance 1.5 %: rho rounded to three figures, or ln rho taken as
+    rho - 1, give answers within it)."""
     n = as_float(samples, "a number of samples")
     if isinstance(n, CheckResult):
         return n
     sc, q = start_pose()
     rho = force_loop(sc, q).contraction
     exact = log(0.01) / log(rho)
-    if exact - 1.0 <= n <= exact + 1.0:
+    if isclose(n, exact, rel_tol=1.5e-2):
         return CheckResult(
             True,
             f"rho = {rho:.5f}: rho^n = 0.01 at n = ln 0.01 / ln rho = {exact:.1f} samples, "
-            f"{exact * sc.Ts * 1e3:.0f} ms at T_s = {sc.Ts * 1e3:g} ms: the slow settling of "
-            "Fig. 4.",
+            f"{exact * sc.Ts * 1e3:.0f} ms at T_s = {sc.Ts * 1e3:g} ms, by Gamma alone (the "
+            "measured recursion contracts faster: chapter 07).",
         )
     if isclose(n, exact * sc.Ts, rel_tol=1e-2):
         return CheckResult(False, "That is in seconds; the question asks for samples.")
-    if isclose(n, log(0.01) / (rho - 1.0), rel_tol=1e-2) and not isclose(n, exact, rel_tol=5e-3):
-        return CheckResult(False, "ln(rho) is not rho - 1 exactly; use the logarithm.")
     if isclose(n, -1.0 / log(rho), rel_tol=2e-2):
         return CheckResult(False, "That is the time constant (1/e); the question asks for 1 %.")
     return CheckResult(False, f"{n:.4g} is not it: solve rho^n = 0.01 with rho = {rho:.5f}.")

@@ -131,15 +131,22 @@ def check_precision_design(Delta_x, Kp_x) -> CheckResult:
 
 def check_contact_force_error(answer, result) -> CheckResult:
     """Max |f_n - f_nd| (N) after the start-up transient (t >= 1 s) of a run.
-    Tolerance 1e-3 relative."""
+    Tolerance 2 % relative (two figures are right)."""
     e = as_float(answer, "a number: the largest contact-force error in N")
     if isinstance(e, CheckResult):
         return e
     expected = result.summary(t_after=1.0).fn_error
     whole = result.summary(t_after=0.0).fn_error
-    if isclose(e, expected, rel_tol=1e-3):
-        return CheckResult(True, f"{expected:.3f} N, {expected / 50:.1%} of the smallest |f_nd|.")
-    if isclose(e, whole, rel_tol=1e-3):
+    smallest = float(np.abs(result.f_des[:, 3]).min())
+    if isclose(e, expected, rel_tol=2e-2):
+        return CheckResult(
+            True, f"{expected:.3f} N, {expected / smallest:.1%} of the smallest |f_nd|."
+        )
+    if isclose(-e, expected, rel_tol=2e-2):
+        return CheckResult(False, "The largest error in size: take the absolute value first.")
+    if isclose(e / 1e3, expected, rel_tol=2e-2):
+        return CheckResult(False, "That is in mN: the question asks for newtons.")
+    if isclose(e, whole, rel_tol=2e-2):
         return CheckResult(
             False,
             "That includes the start-up transient of the sampled force loop; take t >= 1 s only.",

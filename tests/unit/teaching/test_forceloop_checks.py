@@ -140,4 +140,6 @@ def test_slow_mode_decay_by_hand():
     assert_wrong(fl.check_slow_mode_decay(n * sc.Ts))  # seconds
     assert_wrong(fl.check_slow_mode_decay(-1 / np.log(rho)))  # the time constant
     assert_wrong(fl.check_slow_mode_decay(n / 2))
+    assert_right(fl.check_slow_mode_decay(np.log(0.01) / np.log(round(rho, 3))))  # rho rounded
+    assert_right(fl.check_slow_mode_decay(np.log(0.01) / (rho - 1)))  # ln rho ~ rho - 1
     assert_unanswered(fl.check_slow_mode_decay(None))

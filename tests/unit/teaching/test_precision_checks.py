@@ -4,6 +4,7 @@ answers and reject typical wrong ones."""
 from math import log
 
 import numpy as np
+import pytest
 
 from dualarm import paper_scenario, simulate
 from dualarm.teaching import precision_checks as pr
@@ -49,3 +50,10 @@ def test_contact_force_error():
     assert pr.check_contact_force_error(np.abs(r.e_f[late, 3]).max(), r)
     assert not pr.check_contact_force_error(np.abs(r.e_f[:, 3]).max(), r)
     assert not pr.check_contact_force_error(np.abs(r.e_f[late, 0]).max(), r)
+    right = np.abs(r.e_f[late, 3]).max()
+    assert pr.check_contact_force_error(float(f"{right:.2g}"), r)  # two figures
+    assert "absolute value" in pr.check_contact_force_error(-right, r).message
+    assert "mN" in pr.check_contact_force_error(right * 1e3, r).message
+    # the share of the run's own smallest |f_nd| (f_nd = -50 - 25 sin(pi t / 2): 50 N on [0, 2] s)
+    assert np.abs(r.f_des[:, 3]).min() == pytest.approx(50.0)
+    assert f"{right / 50:.1%}" in pr.check_contact_force_error(right, r).message
