@@ -69,7 +69,7 @@ def check_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -
         1e-3,
         [f"F_1 {n}" for n in names],
         "Use (11) with p'' = 0 and no disturbance: F_1 = alpha (G_0 + F_c) + "
-        "f_int, with F_c = J_c^T f_n and J_c = [0, 1, 0] at the top.",
+        f"f_int, with F_c = J_c^T f_n, J_c = [0, 1, 0] at the top and g = {Geometry().g:g} m/s^2.",
     )
     if not res or F2 is None:
         return res
@@ -96,7 +96,7 @@ def check_static_grasp(F1, F2=None, f_int=(0.0, 0.0, 0.0), f_n: float = -50.0) -
 def check_closed_chain_dof(
     answer, n1: int = 4, n2: int = 4, n0: int = 3, m: int = 1
 ) -> CheckResult:
-    """Degrees of freedom k = n1 + n2 - (n0 + m) of a closed chain (default: two
+    """Degrees of freedom k = n1 + n2 - (n0 + n_c) of a closed chain (default: two
     four-joint planar arms holding the object on the circle)."""
     if answer is None:
         return no_answer("an integer")
@@ -113,7 +113,7 @@ def check_closed_chain_dof(
             f"{expected - (n0 - m)} for the arms' self-motion.",
         )
     if k == n1 + n2 - n0:
-        return CheckResult(False, "That forgets the surface: the circle takes away m more.")
+        return CheckResult(False, "That forgets the surface: the circle takes away n_c more.")
     if k == n0 - m:
         return CheckResult(
             False,
@@ -122,8 +122,8 @@ def check_closed_chain_dof(
         )
     return CheckResult(
         False,
-        f"k = n1 + n2 - (n0 + m) with n1 = {n1}, n2 = {n2}, n0 = {n0}, "
-        f"m = {m}; {answer!r} is not it.",
+        f"k = n1 + n2 - (n0 + n_c) with n1 = {n1}, n2 = {n2}, n0 = {n0}, "
+        f"n_c = {m}; {answer!r} is not it.",
     )
 
 
@@ -161,10 +161,10 @@ def check_load_sharing(alpha, f_int_y) -> CheckResult:
             f"With alpha = {a:g} robot 2 carries (1 - alpha) {W[1]:g} = {(1 - a) * W[1]:.1f} N: "
             "F_2 = (1 - alpha)(G_0 + F_c), so robot 2's share shrinks as alpha grows.",
         )
-    if a < a_min - 1e-9:
+    if (1.0 - a) * W[1] > LOAD_LIMIT_ROBOT2 * (1 + 1e-3):  # a printed bound, rounded, is right
         return CheckResult(
             False,
-            f"Robot 2 still carries {(1 - a) * W[1]:.1f} N > {LOAD_LIMIT_ROBOT2:g} N: "
+            f"Robot 2 still carries {(1 - a) * W[1]:.2f} N > {LOAD_LIMIT_ROBOT2:g} N: "
             f"alpha must be at least 1 - 40/{W[1]:g}.",
         )
     half = 0.5 * W
@@ -315,14 +315,14 @@ def check_squeeze_design(alpha, f_int_x) -> CheckResult:
             f"The hands push with F_1x = {F1[0]:.4g} N and F_2x = {F2[0]:.4g} N; a squeeze of "
             f"{squeeze:g} N needs +{squeeze:g} and -{squeeze:g}: f_int,x is the squeeze itself.",
         )
-    if F2[1] > lim2 + 1e-9:
+    if F2[1] > lim2 * (1 + 1e-3):  # a printed bound of alpha, rounded, is right
         return CheckResult(
             False,
-            f"Robot 2 carries (1 - alpha) {W[1]:g} = {F2[1]:.1f} N > {lim2:g} N: raise alpha.",
+            f"Robot 2 carries (1 - alpha) {W[1]:g} = {F2[1]:.2f} N > {lim2:g} N: raise alpha.",
         )
-    if F1[1] > lim1 + 1e-9:
+    if F1[1] > lim1 * (1 + 1e-3):
         return CheckResult(
-            False, f"Robot 1 carries alpha {W[1]:g} = {F1[1]:.1f} N > {lim1:g} N: lower alpha."
+            False, f"Robot 1 carries alpha {W[1]:g} = {F1[1]:.2f} N > {lim1:g} N: lower alpha."
         )
     return CheckResult(
         True,

@@ -48,6 +48,8 @@ def test_check_load_sharing():
         F = np.array([0.0, 73.0, 0.0])
         assert internal_force(F, F, alpha)[1] == pytest.approx(f_int)
     assert_wrong(cc.check_load_sharing(0.7, (1 - 1.4) * 73.0))  # robot 2 still carries 43.8 N
+    assert "43.80 N" in cc.check_load_sharing(0.7, (1 - 1.4) * 73.0).message
+    assert_right(cc.check_load_sharing(0.726, (1 - 0.726) * 73.0 - 0.726 * 73.0))  # as printed
     assert_wrong(cc.check_load_sharing(0.274, (1 - 0.548) * 73.0))  # the shares swapped
     assert_wrong(cc.check_load_sharing(0.8, 0.0))  # f_int taken as independent of alpha
     assert_wrong(cc.check_load_sharing(0.8, 0.6 * 73.0))  # sign of f_int
@@ -106,6 +108,9 @@ def test_squeeze_design():
     # so 0.726 <= alpha <= 0.822; f_int,x = 20 N squeezes (F_1x = +20, F_2x = -20)
     for alpha in (0.73, 0.78, 0.82):
         assert_right(cc.check_squeeze_design(alpha, 20.0))
+    for alpha in (0.726, 0.822):  # the bounds as the solution prints them
+        assert_right(cc.check_squeeze_design(alpha, 20.0))
+    assert_wrong(cc.check_squeeze_design(0.72, 20.0))
     assert_wrong(cc.check_squeeze_design(0.78, -20.0))  # stretches
     assert_wrong(cc.check_squeeze_design(0.78, 10.0))  # half the squeeze
     assert_wrong(cc.check_squeeze_design(0.5, 20.0))  # robot 2 carries 73 N
