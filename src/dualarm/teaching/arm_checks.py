@@ -36,7 +36,7 @@ def tool_arm_beta() -> np.ndarray:
 def check_tool_arm_beta(answer) -> CheckResult:
     """Beta_i = [beta_i1, ..., beta_i6] of (35) when a tool doubles the mass of the
     third link (m_i3 = 4 kg, its centre of mass still at l_ic3 = 0.1 m, I_i3 unchanged).
-    Tolerance 1e-3 relative."""
+    Tolerance 2e-3 relative (three figures are right); the likely slips are named."""
     a = as_vector(answer, 6, "a list of the six numbers beta_i1 ... beta_i6")
     if isinstance(a, CheckResult):
         return a
@@ -49,10 +49,21 @@ def check_tool_arm_beta(answer) -> CheckResult:
             "These are the paper's values for m_i3 = 2 kg: the tool changes "
             "every entry of (35) that contains m_i3.",
         )
+    added = 2.0 * 0.1**2  # the second 2 kg at l_ic3 = 0.1 m
+    slips = (
+        (expected - np.array([added, 0, 0, 0, 0, 0]), "beta_i1 also holds m_i3 l_ic3^2."),
+        (expected - np.array([0, 0, 0, 2.0, 0, 0]),
+         "beta_i4 = m_i1 l_ic1 + (m_i2 + m_i3) L_i1 grows with m_i3 too."),
+        (expected + np.array([0.5, 0.5, 0.5, 0, 0, 0]),
+         "The tool adds mass at the centre of mass, not inertia: I_i3 is unchanged."),
+    )  # fmt: skip
+    for wrong, why in slips:
+        if np.allclose(a, wrong, atol=5e-3) and not np.allclose(a, expected, atol=5e-3):
+            return CheckResult(False, why)
     return compare_vector(
         a,
         expected,
-        1e-3,
+        2e-3,
         1e-6,
         names,
         "m_i3 appears in every beta_ik of (35) except beta_i4's first term; "
@@ -206,6 +217,8 @@ def check_link3_mass_range(m_lo, m_hi) -> CheckResult:
             f"m_i3 = {hi:g} kg leaves the box: every beta_ik with an m_i3 term grows with it; "
             "find the entry that reaches beta_hat_ik + delta_beta_ik first.",
         )
+    if lo > hi:
+        return CheckResult(False, "The lower bound comes first: [lightest, heaviest] in kg.")
     if not ok_lo and lo > e_lo:
         return CheckResult(
             False,

@@ -20,6 +20,16 @@ def test_tool_arm_beta():
     # m3 L2^2 forgotten in beta_1
     assert_wrong(ac.check_tool_arm_beta([25.54, 9.04, 0.54, 19.0, 9.0, 0.4]))
     assert_wrong(ac.check_tool_arm_beta([27.54, 9.04, 0.54, 19.0, 9.0]))
+    assert_right(ac.check_tool_arm_beta([27.5, 9.04, 0.54, 19.0, 9.0, 0.4]))  # three figures
+    slips = {
+        "l_ic3^2": [27.52, 9.04, 0.54, 19.0, 9.0, 0.4],
+        "beta_i4": [27.54, 9.04, 0.54, 17.0, 9.0, 0.4],
+        "I_i3 is unchanged": [28.04, 9.54, 1.04, 19.0, 9.0, 0.4],
+    }
+    for hint, answer in slips.items():
+        res = ac.check_tool_arm_beta(answer)
+        assert_wrong(res)
+        assert hint in res.message, res.message
     assert_wrong(ac.check_tool_arm_beta(None))
 
 
@@ -74,6 +84,7 @@ def test_check_link3_mass_range():
     assert_right(ac.check_link3_mass_range(0.0, 2.0))
     assert_wrong(ac.check_link3_mass_range(0.0, 2.0 + 0.48 / 2.01))  # only beta_i1's margin
     assert_wrong(ac.check_link3_mass_range(1.0, 2.0))
+    assert "comes first" in ac.check_link3_mass_range(2.0, 0.0).message  # swapped
     assert_wrong(ac.check_link3_mass_range(0.0, 4.0))
     assert_wrong(ac.check_link3_mass_range("a", 2.0))
     assert_unanswered(ac.check_link3_mass_range(None, None))
