@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from math import asin, isclose, sqrt
 
 import numpy as np
@@ -33,11 +34,18 @@ def robot2_pose_at_start() -> np.ndarray:
 
 def check_robot2_pose(answer) -> CheckResult:
     """Robot 2's hand pose [x_e2 (m), y_e2 (m), theta_e2 (rad)] at t = 0,
-    in robot 2's own base frame. Tolerance 1e-3 relative (1e-3 absolute)."""
+    in robot 2's own base frame. Tolerance 1e-3 relative (1e-3 absolute) on the positions,
+    5e-3 rad on the angle (two decimals), which counts modulo 2 pi."""
     a = as_vector(answer, 3, "a list [x_e2, y_e2, theta_e2] (m, m, rad)")
     if isinstance(a, CheckResult):
         return a
     expected = robot2_pose_at_start()
+    a = np.array(a, dtype=float)
+    turn = math.remainder(a[2] - expected[2], 2.0 * math.pi)  # the angle's offset, in (-pi, pi]
+    if abs(turn) <= 5e-3:
+        a[2] = expected[2]  # the same angle, up to a whole turn or rounding
+    elif abs(math.remainder(math.radians(a[2]) - expected[2], 2.0 * math.pi)) <= 5e-3:
+        return CheckResult(False, "theta_e2 looks like degrees: give it in radians.")
     res = compare_vector(
         a,
         expected,
@@ -55,11 +63,19 @@ def check_robot2_pose(answer) -> CheckResult:
             "x_e2 is measured from robot 2's base along its own x axis, "
             "which points along -X: x_e2 = d2 - x, a positive number here.",
         )
-    if isclose(a[2], -expected[2], abs_tol=1e-3) and isclose(a[0], expected[0], abs_tol=1e-3):
+    if abs(math.remainder(a[2] + expected[2], 2.0 * math.pi)) <= 5e-3 and isclose(
+        a[0], expected[0], abs_tol=1e-3
+    ):
         return CheckResult(
             False,
             "theta_e2 has the wrong sign: the mirrored frame turns the other way, "
             "theta_e2 = -theta.",
+        )
+    if np.allclose(a[:2], expected[:2], rtol=1e-3, atol=1e-3):
+        return CheckResult(
+            False,
+            "x_e2 and y_e2 are right; theta_e2 is not: the mirror flips the sense of rotation, "
+            "theta_e2 = -theta, with theta the hand's angle in the world frame.",
         )
     return res
 
@@ -86,7 +102,9 @@ def check_peak_contact_force(magnitude, time) -> CheckResult:
         )
     if not isclose(abs(m), m_ok, rel_tol=1e-3):
         return CheckResult(
-            False, f"|f_nd| = |-50 - 25 sin(pi t / 2)| peaks at {m_ok:g} N, not {abs(m):g} N."
+            False,
+            f"{abs(m):g} N is not the peak of |f_nd| = |-50 - 25 sin(pi t / 2)|: at which value "
+            "of the sine is it largest?",
         )
     if isclose(t, 3.0, rel_tol=1e-3):
         return CheckResult(
@@ -95,8 +113,8 @@ def check_peak_contact_force(magnitude, time) -> CheckResult:
     if not isclose(t, t_ok, rel_tol=1e-3):
         return CheckResult(
             False,
-            f"The peak |f_nd| = {m_ok:g} N is right, but sin(pi t / 2) = 1 "
-            f"first at t = {t_ok:g} s, not {t:g} s.",
+            f"The peak |f_nd| = {m_ok:g} N is right, but not t = {t:g} s: when is "
+            "sin(pi t / 2) = 1 for the first time after t = 0?",
         )
     return CheckResult(
         True,

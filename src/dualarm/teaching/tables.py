@@ -55,7 +55,7 @@ def scenario_table(scenario=None) -> str:
             "robot disturbance",
             r"$\tilde f_i(t)$",
             f"{_v(dist.arm_amplitude)} sin({dist.omega / np.pi:g}π t)",
-            "N, N, N m",
+            "N m (joint torques)",
         ),
         (
             "object disturbance",
@@ -79,7 +79,7 @@ def scenario_table(scenario=None) -> str:
             "disturbance bounds (7)",
             r"$\delta\tilde f_i$; $\delta\tilde f_0$",
             f"{_v(unc.delta_f_arm)}; {_v(unc.delta_f_object)}",
-            "N, N, N m",
+            "N m; N, N, N m",
         ),
         ("desired position (38)", "$x_d(t)$", f"{-traj.x_amp:g} cos({w_x:g}π t)", "m"),
         ("desired orientation (38)", r"$\theta_d(t)$", r"$-\arcsin(x_d / d_3)$", "rad"),
