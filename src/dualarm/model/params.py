@@ -270,7 +270,8 @@ class Geometry:
 class Disturbances:
     """External disturbances f~_i(t) of (1) and f~_0(t) of (2), (36).
 
-    Each is amplitude * sin(omega t + phase), elementwise, ordered [f_x, f_y, m_z] [N, N, N m].
+    Each is amplitude * sin(omega t + phase), elementwise: f~_i on robot i's three joints, a
+    joint torque [N m] as in (1); f~_0 on the object, ordered [f_x, f_y, m_z] [N, N, N m].
     Paper: f~_i = [5, 5, 0.5] sin(0.5 pi t) for both robots, f~_0 = [10, 10, 0.5] sin(pi t / 2).
     The phases are not in the paper (zero by default); they let the reader decorrelate them.
     """

@@ -50,7 +50,8 @@ EQUATIONS: tuple[Entry, ...] = (
     _e("3", r"F_{ei} = L_i^T F_i", "the grasp wrench in the robot's frame", "model.closed_chain.grasp_jacobian checks.threebody.threebody_solve",
        "unit/checks/test_threebody.py::test_three_body_equals_joint_space"),
     _e("4", r"\dot p = L_i(x_i)\,\dot x_i", "object velocity from the hand velocity", "model.closed_chain.grasp_jacobian",
-       "unit/model/test_closed_chain.py::test_l_matrices"),
+       "unit/model/test_closed_chain.py::test_l_matrices "
+       "unit/model/test_closed_chain.py::test_grasp_jacobians_against_finite_differences"),
     _e("5", r"p = \Phi_i(q_i),\ \dot p = A_i\dot q_i", "closure of each arm and its rates",
        "model.closed_chain.object_pose_from_arm model.closed_chain.grasp_jacobian model.closed_chain.grasp_jacobian_dot",
        "unit/model/test_closed_chain.py::test_object_pose_from_each_robot_is_the_world_pose "
@@ -89,7 +90,8 @@ EQUATIONS: tuple[Entry, ...] = (
     _e("18", r"H\ddot r + C\dot r + G + \tilde F = T - Bf", "model in r coordinates", "model.reduced.reduced_dynamics",
        "unit/model/test_reduced.py::test_transformed_equation_18"),
     _e("19", r"H = J_q^{-T} M J_q^{-1},\ T = J_q^{-T}\tau", "the terms of the r model", "model.reduced.reduced_dynamics model.reduced.reduced_disturbance",
-       "unit/model/test_reduced.py::test_h_symmetric_positive_definite unit/model/test_reduced.py::test_hdot_minus_2cr_skew"),
+       "unit/model/test_reduced.py::test_transformed_equation_18 "
+       "unit/model/test_reduced.py::test_h_symmetric_positive_definite"),
     _e("20", r"H\ddot r_{eq} + C\dot r_{eq} + G = Y\beta", "regressor in r coordinates", "model.reduced.reduced_regressor",
        "unit/model/test_reduced.py::test_reduced_regressor_identity_20"),
     _e("21", r"\dot q_{eq} = J_q^{-1}\dot r_{eq}", "joint-space reference rates", "model.reduced.reduced_regressor",
