@@ -87,6 +87,15 @@ def check_nominal_ball_gain(answer, ub) -> CheckResult:
             sqrt(ub.k_hi / ub.k_lo) * float(np.sum(ub.dT_max)) / ub.box_radius,
             "s^T w <= ||s|| ||w||: the Euclidean norm of delta T, not the sum of its entries.",
         ),
+        (
+            sqrt(ub.k_hi / ub.k_lo) * float(np.max(ub.dT_max)) / ub.box_radius,
+            "s^T w <= ||s|| ||w||: the Euclidean norm of delta T, not its largest entry.",
+        ),
+        (
+            right / ub.lam_R,
+            "That is the factor on the paper's lambda_min(R); the question asks for "
+            "lambda_min(R) itself.",
+        ),
     )
     why = misconception(a, right, wrongs, rel_tol=1e-2)
     if why is not None:
@@ -95,7 +104,8 @@ def check_nominal_ball_gain(answer, ub) -> CheckResult:
         return CheckResult(
             True,
             f"lambda_min(R) = {right:.3g}, {right / ub.lam_R:.0f} times the paper's: the sampled "
-            "loop diverges long before (16 times the paper's R already does).",
+            f"nominal loop diverges long before ({NOMINAL_R_LIMIT:g} times the paper's R "
+            "already does).",
         )
     return CheckResult(
         False, f"{a:.4g} is not it: solve sqrt(k_r''/k_r') ||delta T|| / lambda_min(R) = ||Delta||."
@@ -125,7 +135,8 @@ def check_nominal_gain_design(scale) -> CheckResult:
     if not run.success:
         return CheckResult(
             False,
-            f"With c = {c:g} the sampled loop diverges ({run.message}): R T_s is no longer small.",
+            f"With c = {c:g} the sampled loop diverges ({run.message}): R T_s is no longer "
+            "small against the inertia H.",
         )
     ratio = precision_ratio(run)
     if ratio > 1.0:

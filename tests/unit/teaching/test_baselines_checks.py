@@ -44,6 +44,11 @@ def test_nominal_ball_gain_by_hand(ub):
         bc.check_nominal_ball_gain(sqrt(ub.k_hi / ub.k_lo) * ub.dT_max.sum() / ub.box_radius, ub)
     )
     assert_wrong(bc.check_nominal_ball_gain(right, "ub"))
+    by_max = sqrt(ub.k_hi / ub.k_lo) * ub.dT_max.max() / ub.box_radius
+    largest = bc.check_nominal_ball_gain(by_max, ub)
+    assert "largest entry" in largest.message
+    assert "factor on the paper's" in bc.check_nominal_ball_gain(right / ub.lam_R, ub).message
+    assert f"{bc.NOMINAL_R_LIMIT:g} times" in bc.check_nominal_ball_gain(right, ub).message
     assert_unanswered(bc.check_nominal_ball_gain(None, ub))
 
 
