@@ -231,9 +231,10 @@ def check_jq_singular_x(answer) -> CheckResult:
     if not xs or not np.all(np.isfinite(xs)):
         return CheckResult(False, f"Expected finite positions x in m, got {answer!r}.")
     d3 = Geometry().d3
-    if any(abs(x) > d3 + 1e-2 for x in xs):
+    tol = 1e-2 + 1e-9  # 1 cm, with room for the round-off of an answer such as 0.71 - 0.7
+    if any(abs(x) > d3 + tol for x in xs):
         return CheckResult(False, f"|x| > d3 = {d3} m is off the circle.")
-    wrong = [x for x in xs if not isclose(abs(x), d3, abs_tol=1e-2)]
+    wrong = [x for x in xs if abs(abs(x) - d3) > tol]
     if wrong:
         return CheckResult(
             False,

@@ -76,6 +76,7 @@ def test_jq_singular_x():
     assert_right(cc.check_jq_singular_x([-0.7, 0.7]))
     assert_right(cc.check_jq_singular_x((0.7, -0.695)))
     assert_right(cc.check_jq_singular_x({0.7, -0.7}))
+    assert_right(cc.check_jq_singular_x([-0.71, 0.71]))  # at the 1 cm tolerance, round-off aside
     half = cc.check_jq_singular_x(0.7)  # one of two
     assert_wrong(half)
     assert "other" in half.message
