@@ -49,12 +49,12 @@ def check_tool_arm_beta(answer) -> CheckResult:
             "These are the paper's values for m_i3 = 2 kg: the tool changes "
             "every entry of (35) that contains m_i3.",
         )
-    added = 2.0 * 0.1**2  # the second 2 kg at l_ic3 = 0.1 m
+    first, third = ArmParams().links[0], ArmParams().links[2]  # the tool's mass is third.m
     slips = (
-        (expected - np.array([added, 0, 0, 0, 0, 0]), "beta_i1 also holds m_i3 l_ic3^2."),
-        (expected - np.array([0, 0, 0, 2.0, 0, 0]),
+        (expected - third.m * third.lc**2 * np.eye(6)[0], "beta_i1 also holds m_i3 l_ic3^2."),
+        (expected - third.m * first.L * np.eye(6)[3],
          "beta_i4 = m_i1 l_ic1 + (m_i2 + m_i3) L_i1 grows with m_i3 too."),
-        (expected + np.array([0.5, 0.5, 0.5, 0, 0, 0]),
+        (expected + third.I * np.array([1.0, 1.0, 1.0, 0, 0, 0]),
          "The tool adds mass at the centre of mass, not inertia: I_i3 is unchanged."),
     )  # fmt: skip
     for wrong, why in slips:
